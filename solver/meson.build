@@ -1,0 +1,16 @@
+# The avatar library: plain C11 on cglm and libm, no OpenXR, no I/O.
+# Add a source here only once it exists and compiles.
+solver_inc = include_directories('include', '.')
+solver_sources = files(
+)
+
+solver_lib = static_library('embody_solver', solver_sources,
+  include_directories: solver_inc,
+  dependencies: [cglm_dep, m_dep],
+  pic: true)
+
+solver_dep = declare_dependency(link_with: solver_lib,
+  include_directories: solver_inc,
+  dependencies: [cglm_dep, m_dep])
+
+install_headers('include/embody/avatar.h', subdir: 'embody')
