@@ -1,1 +1,1 @@
-# manifest
+# --- layer manifests [layer area]

@@ -1,1 +1,19 @@
-# tests
+# Each area owns one section; edit only inside your own.
+# Unit tests use cmocka; whole-stack tests go through the real Khronos loader.
+assert(cmocka_dep.found(), 'the tests need libcmocka-dev (tests/run installs it)')
+
+# --- solver [solver area]
+
+# --- forward estimators [forward area]
+
+# --- calibration and profile [calibration area]
+
+# --- arm solvers [ik area]
+
+# --- trace, replay runtime, client [replay area]
+
+# --- bvh2trace [bvh area]
+
+# --- layer [layer area]
+
+# --- shared memory [shm area]
