@@ -31,4 +31,15 @@ typedef struct eb_arm_params {
 	float blend_seconds;      /* cross-fade after a solver switch */
 } eb_arm_params;
 
+/* Per-arm state of the dispatcher: warm starts, damping and the blend after a
+ * solver switch. Defined in arm_solver_state.h so eb_avatar can embed it. */
+#include "arm_solver_state.h"
+
+void eb_arm_solver_init(eb_arm_solver_state *state);
+/* Solves one arm with `kind`; a change of kind since the previous call blends
+ * from the old solver's pose over params->blend_seconds. */
+void eb_arm_solver_step(eb_arm_solver_state *state, eb_arm_solver_kind kind,
+                        const eb_arm_goal *goal, const eb_arm_params *params, float dt,
+                        eb_arm_pose *out_pose);
+
 #endif
