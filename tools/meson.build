@@ -2,6 +2,15 @@
 # here (not in subdirs) so they land in build/tools/.
 
 # --- trace format library [replay area]
+embody_trace_inc = include_directories('trace')
+embody_trace_lib = static_library('embody_trace',
+  files('trace/trace.c', 'trace/trace_read.c', 'trace/trace_write.c', 'trace/trace_sample.c'),
+  include_directories: embody_trace_inc,
+  dependencies: [solver_dep, cjson_dep, cglm_dep, m_dep],
+  pic: true)
+embody_trace_dep = declare_dependency(link_with: embody_trace_lib,
+  include_directories: embody_trace_inc,
+  dependencies: [solver_dep, cjson_dep, cglm_dep, m_dep])
 
 # --- replay runtime [replay area]
 

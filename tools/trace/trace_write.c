@@ -1,0 +1,206 @@
+/* Writing a trace as JSON: the header, then one frame per line. */
+#include "trace_fields.h"
+
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include <cjson/cJSON.h>
+
+/* The shortest decimal that reads back as the same float, so that files stay
+ * small and a float survives the round trip exactly. */
+static double float_number(float v)
+{
+	char text[32];
+	for (int digits = 6; digits <= 9; digits++) {
+		snprintf(text, sizeof(text), "%.*g", digits, (double)v);
+		if (strtof(text, NULL) == v)
+			break;
+	}
+	return strtod(text, NULL);
+}
+
+static bool add_floats(cJSON *object, const char *key, const float *values, int count)
+{
+	cJSON *array = cJSON_AddArrayToObject(object, key);
+	if (array == NULL)
+		return false;
+	for (int i = 0; i < count; i++)
+		if (!cJSON_AddItemToArray(array, cJSON_CreateNumber(float_number(values[i]))))
+			return false;
+	return true;
+}
+
+static bool add_pose(cJSON *object, const eb_pose *pose)
+{
+	return add_floats(object, "position", pose->position, 3) &&
+	       add_floats(object, "orientation", pose->orientation, 4);
+}
+
+static bool add_tracked(cJSON *parent, const char *key, const ebt_tracked_pose *pose)
+{
+	cJSON *object = cJSON_AddObjectToObject(parent, key);
+	return object != NULL && cJSON_AddBoolToObject(object, "valid", pose->valid) != NULL &&
+	       add_pose(object, &pose->pose);
+}
+
+static bool add_buttons(cJSON *hand, int side, const ebt_buttons *b)
+{
+	cJSON *o = cJSON_AddObjectToObject(hand, "buttons");
+	if (o == NULL || !cJSON_AddBoolToObject(o, ebt_primary_key[side], b->primary) ||
+	    !cJSON_AddBoolToObject(o, ebt_secondary_key[side], b->secondary))
+		return false;
+	if (side == EB_SIDE_LEFT && !cJSON_AddBoolToObject(o, "menu", b->menu))
+		return false;
+	return cJSON_AddNumberToObject(o, "trigger", float_number(b->trigger)) &&
+	       cJSON_AddBoolToObject(o, "trigger_click", b->trigger_click) &&
+	       cJSON_AddNumberToObject(o, "squeeze", float_number(b->squeeze)) &&
+	       cJSON_AddBoolToObject(o, "squeeze_click", b->squeeze_click);
+}
+
+static cJSON *frame_json(const ebt_frame *f)
+{
+	cJSON *o = cJSON_CreateObject();
+	if (o == NULL)
+		return NULL;
+	bool ok = cJSON_AddNumberToObject(o, "time", f->time) && add_tracked(o, "head", &f->head);
+	for (int s = 0; ok && s < EB_SIDE_COUNT; s++) {
+		cJSON *hand = cJSON_AddObjectToObject(o, ebt_side_key[s]);
+		ok = hand != NULL && add_tracked(hand, "grip", &f->hands[s].grip) &&
+		     add_tracked(hand, "aim", &f->hands[s].aim) &&
+		     add_buttons(hand, s, &f->hands[s].buttons);
+	}
+	if (ok && f->truth_mask != 0) {
+		cJSON *truth = cJSON_AddObjectToObject(o, "truth");
+		ok = truth != NULL;
+		for (int j = 0; ok && j < EB_JOINT_COUNT; j++) {
+			if (!(f->truth_mask & (1u << j)))
+				continue;
+			cJSON *joint = cJSON_AddObjectToObject(truth, eb_joint_name((eb_joint)j));
+			ok = joint != NULL && add_pose(joint, &f->truth[j]);
+		}
+	}
+	if (!ok) {
+		cJSON_Delete(o);
+		return NULL;
+	}
+	return o;
+}
+
+static cJSON *header_json(const ebt_trace *t)
+{
+	cJSON *o = cJSON_CreateObject();
+	if (o == NULL)
+		return NULL;
+	bool ok = cJSON_AddStringToObject(o, "format", EBT_TRACE_FORMAT) &&
+	          cJSON_AddNumberToObject(o, "version", EBT_TRACE_VERSION) &&
+	          cJSON_AddStringToObject(o, "units", "m") &&
+	          cJSON_AddStringToObject(o, "space", "stage") &&
+	          cJSON_AddNumberToObject(o, "frame_rate", t->frame_rate) &&
+	          cJSON_AddStringToObject(o, "source", t->source) &&
+	          cJSON_AddStringToObject(o, "licence", t->licence) &&
+	          (t->description == NULL || cJSON_AddStringToObject(o, "description", t->description));
+	if (!ok) {
+		cJSON_Delete(o);
+		return NULL;
+	}
+	return o;
+}
+
+/* A growing text buffer. */
+typedef struct text {
+	char *data;
+	size_t length, capacity;
+	bool failed;
+} text;
+
+static void text_append(text *t, const char *s, size_t n)
+{
+	if (t->failed)
+		return;
+	if (t->length + n + 1 > t->capacity) {
+		size_t capacity = t->capacity ? t->capacity : 4096;
+		while (t->length + n + 1 > capacity)
+			capacity *= 2;
+		char *grown = realloc(t->data, capacity);
+		if (grown == NULL) {
+			t->failed = true;
+			return;
+		}
+		t->data = grown;
+		t->capacity = capacity;
+	}
+	memcpy(t->data + t->length, s, n);
+	t->length += n;
+	t->data[t->length] = '\0';
+}
+
+static void text_append_json(text *t, cJSON *item)
+{
+	char *s = item != NULL ? cJSON_PrintUnformatted(item) : NULL;
+	cJSON_Delete(item);
+	if (s == NULL) {
+		t->failed = true;
+		return;
+	}
+	text_append(t, s, strlen(s));
+	free(s);
+}
+
+char *ebt_trace_to_json(const ebt_trace *trace, char *err, size_t err_size)
+{
+	if (!ebt_trace_validate(trace, err, err_size))
+		return NULL;
+	text t = {0};
+	/* the header object without its closing brace, then the frames */
+	text_append_json(&t, header_json(trace));
+	if (!t.failed && t.length > 0 && t.data[t.length - 1] == '}')
+		t.length--;
+	text_append(&t, ",\"frames\":[\n", 12);
+	for (size_t i = 0; i < trace->frame_count && !t.failed; i++) {
+		text_append_json(&t, frame_json(&trace->frames[i]));
+		text_append(&t, i + 1 < trace->frame_count ? ",\n" : "\n", i + 1 < trace->frame_count ? 2 : 1);
+	}
+	text_append(&t, "]}\n", 3);
+	if (t.failed) {
+		free(t.data);
+		ebt_fail(err, err_size, "header: out of memory while writing");
+		return NULL;
+	}
+	return t.data;
+}
+
+bool ebt_trace_write_file(const char *path, const ebt_trace *trace, char *err, size_t err_size)
+{
+	char *json = ebt_trace_to_json(trace, err, err_size);
+	if (json == NULL)
+		return false;
+	size_t n = strlen(path) + 16;
+	char *tmp = malloc(n);
+	if (tmp == NULL) {
+		free(json);
+		return ebt_fail(err, err_size, "%s: out of memory", path);
+	}
+	snprintf(tmp, n, "%s.tmp%ld", path, (long)getpid());
+	FILE *f = fopen(tmp, "wb");
+	bool ok = f != NULL;
+	if (!ok) {
+		ebt_fail(err, err_size, "%s: cannot create: %s", tmp, strerror(errno));
+	} else {
+		size_t length = strlen(json);
+		ok = fwrite(json, 1, length, f) == length;
+		ok = (fclose(f) == 0) && ok;
+		if (!ok)
+			ebt_fail(err, err_size, "%s: write failed: %s", tmp, strerror(errno));
+		else if (rename(tmp, path) != 0)
+			ok = ebt_fail(err, err_size, "%s: cannot rename into place: %s", path,
+			              strerror(errno));
+		if (!ok)
+			remove(tmp);
+	}
+	free(tmp);
+	free(json);
+	return ok;
+}
