@@ -4,8 +4,18 @@
 layer_config_sources = files(
 )
 
-# --- shared-memory block writer (no OpenXR)
+# --- shared-memory block writer (no OpenXR) [shm area]
 layer_shm_sources = files(
+  'shm_name.c',
+  'shm_writer.c',
 )
+layer_shm_inc = include_directories('.')
+layer_shm_lib = static_library('embody_shm', layer_shm_sources,
+  include_directories: [layer_shm_inc, solver_inc],
+  dependencies: [cglm_dep, threads_dep, rt_dep],
+  pic: true)
+layer_shm_dep = declare_dependency(link_with: layer_shm_lib,
+  include_directories: [layer_shm_inc, solver_inc],
+  dependencies: [cglm_dep, threads_dep, rt_dep])
 
 # --- the API layer

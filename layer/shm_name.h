@@ -1,0 +1,35 @@
+/* Names of shared-memory blocks ("/<prefix>-<uid>-<pid>") and whether the
+ * process behind one still lives. Shared by the writer and every reader. */
+#ifndef EBL_SHM_NAME_H
+#define EBL_SHM_NAME_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <sys/types.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Longest prefix accepted: letters, digits, '_' and '.' only. */
+#define EBL_SHM_PREFIX_MAX 64
+#define EBL_SHM_NAME_MAX (EBL_SHM_PREFIX_MAX + 48)
+
+bool ebl_shm_prefix_valid(const char *prefix);
+
+/* Writes "/<prefix>-<uid>-<pid>"; false if the prefix is invalid or `size`
+ * is too small. */
+bool ebl_shm_name_format(const char *prefix, uid_t uid, pid_t pid, char *out_name, size_t size);
+
+/* Parses a directory entry ("<prefix>-<uid>-<pid>", no leading slash);
+ * true only for an exact match of prefix and uid and a positive pid. */
+bool ebl_shm_name_parse(const char *prefix, uid_t uid, const char *entry, pid_t *out_pid);
+
+/* False once the process has exited (also while it is a zombie). */
+bool ebl_shm_pid_alive(pid_t pid);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,59 @@
+/* Publishes the avatar into a POSIX shared-memory block (shm_block.h) that
+ * other processes of the same user read. create/destroy allocate and touch
+ * the file system; publish only writes memory: no lock, no wait, no
+ * allocation, no system call except the vDSO clock. */
+#ifndef EBL_SHM_WRITER_H
+#define EBL_SHM_WRITER_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include <embody/avatar.h>
+
+#include "shm_block.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct ebl_shm_writer ebl_shm_writer;
+
+/* One frame to publish. */
+typedef struct ebl_shm_update {
+	int64_t time;                   /* XrTime (ns) of the pose */
+	const eb_joint_state *joints;   /* joint_count states, in the order of the ids given at create */
+	uint32_t calibration_state;     /* eb_calibration_state */
+	bool active;
+	eb_body body;
+	uint32_t skeleton_changed_count;
+} ebl_shm_update;
+
+/* Creates "/<prefix>-<uid>-<pid>" with mode 0600 whatever the umask, after
+ * removing this user's blocks whose writer has died (including a stale one
+ * under our own name, left by a crashed process that had our pid).
+ * `prefix` NULL means EBL_SHM_DEFAULT_PREFIX. Returns 0 or an errno value:
+ * EINVAL (bad prefix or joint count), EBUSY (this process already publishes
+ * under that name), or what shm_open/ftruncate/mmap failed with. */
+int ebl_shm_writer_create(const char *prefix, const uint32_t *joint_ids, uint32_t joint_count,
+	ebl_shm_writer **out_writer);
+
+/* Marks the block closed, unmaps it and removes its name. NULL is a no-op. */
+void ebl_shm_writer_destroy(ebl_shm_writer *writer);
+
+void ebl_shm_writer_publish(ebl_shm_writer *writer, const ebl_shm_update *update);
+
+const char *ebl_shm_writer_name(const ebl_shm_writer *writer); /* "/embody-1000-4242" */
+ebl_shm_block *ebl_shm_writer_block(ebl_shm_writer *writer);
+
+/* The same on caller-owned memory (tests, fuzzing, other transports).
+ * init fills the immutable header and zeroes the rest; false if
+ * joint_count > EBL_SHM_MAX_JOINTS. */
+bool ebl_shm_block_init(ebl_shm_block *block, int32_t writer_pid, int64_t created_realtime_ns,
+	const uint32_t *joint_ids, uint32_t joint_count);
+void ebl_shm_block_publish(ebl_shm_block *block, const ebl_shm_update *update, int64_t monotonic_ns);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif
