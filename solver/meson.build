@@ -2,6 +2,9 @@
 # Add a source here only once it exists and compiles.
 solver_inc = include_directories('include', '.')
 solver_sources = files(
+  'forward.c',
+  'forward_history.c',
+  'forward_slerp.c',
 )
 
 solver_lib = static_library('embody_solver', solver_sources,

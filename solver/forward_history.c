@@ -1,0 +1,203 @@
+/* The reference design's BoneIK-avatar estimator, after Jiang et al. (VRCAI '16):
+ * windowed averages of the head forward and of the hand-line perpendicular,
+ * stability of each, the aCross and aLinear checks, three cases, and a 0.9/0.1
+ * blend toward the chosen forward.
+ *
+ * Changes from the reference, all so that the same motion gives the same yaw
+ * at any frame rate:
+ * - The 50-frame window is EB_FORWARD_WINDOW_SECONDS of time (50 frames at
+ *   90 Hz); samples are weighted by the time they stand for.
+ * - The 0.9/0.1 blend is the first-order lag it is at 90 Hz:
+ *   alpha = 1 - 0.9^(90 dt) = 1 - exp(-dt / tau), tau = 0.1055 s.
+ * - Every yes/no of the reference (stable, agrees, aCross near 90, aLinear near
+ *   0) is a smoothstep between two thresholds, and a case's weight scales the
+ *   lag's rate. A hard switch would flip one frame later at 72 Hz than at
+ *   120 Hz and, at the lag's full speed, the yaws would part by several degrees.
+ *   The weights multiply as the reference's cases nest: head unstable = rate 0
+ *   (keep); head stable and hands unstable = rate 1 toward the case-2 target;
+ *   both stable = rate "all checks pass" toward the head forward, 0 = keep.
+ * - The hand line gives an axis, not a direction; its perpendicular is taken
+ *   on the head's side. The headset cannot yaw more than ~90 degrees from the
+ *   chest, so this is the body's front, also with the arms crossed.
+ * - With no usable hands (lost, or closer than EB_FORWARD_MIN_HAND_SPAN) the
+ *   hands count as unstable with no opinion: the body follows a stable head.
+ *
+ * Thresholds (degrees; full weight below the first, none above the second):
+ * - head stable 5..15: the window mean lags a steady head turn by about half
+ *   the window (0.28 s), so a turn slower than ~20 deg/s still counts as stable
+ *   and is followed, while a glance (100+ deg/s) is unstable within ~0.05 s,
+ *   before the body has moved more than a degree.
+ * - hands stable 10..20: hands are noisier than the head and a hand line of
+ *   0.4 m turns by ~3 degrees per centimetre of lateral jitter.
+ * - agree 25..45: the head may look up to ~25 degrees off the chest forward
+ *   in ordinary use; a 60 degree look is a head turn, not a body turn.
+ * - aCross 20..30 off 90, aLinear 20..30 off 0: "near" in the reference; wide
+ *   enough for the hand-line noise above. */
+#include <math.h>
+
+#include <cglm/cglm.h>
+
+#include "forward_internal.h"
+
+#define EB_HISTORY_TIME_CONSTANT 0.105458f /* -1 / (90 ln 0.9) seconds */
+
+#define DEG(d) ((d) * (GLM_PIf / 180.0f))
+#define EB_HISTORY_HEAD_STABLE_LO DEG(5.0f)
+#define EB_HISTORY_HEAD_STABLE_HI DEG(15.0f)
+#define EB_HISTORY_HANDS_STABLE_LO DEG(10.0f)
+#define EB_HISTORY_HANDS_STABLE_HI DEG(20.0f)
+#define EB_HISTORY_AGREE_LO DEG(25.0f)
+#define EB_HISTORY_AGREE_HI DEG(45.0f)
+#define EB_HISTORY_CROSS_LO DEG(20.0f)
+#define EB_HISTORY_CROSS_HI DEG(30.0f)
+#define EB_HISTORY_LINEAR_LO DEG(20.0f)
+#define EB_HISTORY_LINEAR_HI DEG(30.0f)
+/* The hand perpendicular's side is unknown when the head looks along the hand
+ * line: between cos 80 and cos 60 its share in the case-2 blend fades in. */
+#define EB_HISTORY_SIDE_KNOWN_LO 0.17f
+#define EB_HISTORY_SIDE_KNOWN_HI 0.5f
+/* A window less covered by usable samples than this is not a history yet. */
+#define EB_HISTORY_COVERAGE_LO 0.5f
+#define EB_HISTORY_COVERAGE_HI 0.8f
+
+void eb_forward_history_reset(eb_forward_history_state *state, float yaw, bool has_yaw)
+{
+	state->newest = EB_FORWARD_HISTORY_CAPACITY - 1;
+	state->count = 0;
+	state->yaw = yaw;
+	state->has_yaw = has_yaw;
+}
+
+static void push(eb_forward_history_state *state, const eb_forward_frame *frame, float dt)
+{
+	state->newest = (state->newest + 1) % EB_FORWARD_HISTORY_CAPACITY;
+	if (state->count < EB_FORWARD_HISTORY_CAPACITY)
+		state->count++;
+	eb_forward_sample *s = &state->samples[state->newest];
+	s->dt = dt;
+	s->head_ok = frame->head_ok;
+	s->hands_ok = frame->hands_ok;
+	glm_vec3_copy((float *)frame->head_dir, s->head_dir);
+	glm_vec3_copy((float *)frame->hands_dir, s->hands_dir);
+	if (!frame->hands_ok)
+		return;
+	vec3 side;
+	if (frame->head_ok)
+		glm_vec3_copy(s->head_dir, side);
+	else
+		eb_forward_dir_of(state->yaw, side);
+	if (glm_vec3_dot(s->hands_dir, side) < 0.0f)
+		glm_vec3_negate(s->hands_dir);
+}
+
+/* Time-weighted mean direction over the window; returns the fraction of the
+ * window covered by usable samples (0 when the directions cancel out). */
+static float window_mean(const eb_forward_history_state *state, bool hands, vec3 out_mean)
+{
+	float remaining = EB_FORWARD_WINDOW_SECONDS;
+	float covered = 0.0f;
+	vec3 sum = GLM_VEC3_ZERO_INIT;
+	int index = state->newest;
+	for (int i = 0; i < state->count && remaining > 0.0f; i++) {
+		const eb_forward_sample *s = &state->samples[index];
+		float w = glm_min(s->dt, remaining);
+		remaining -= w;
+		if (hands ? s->hands_ok : s->head_ok) {
+			glm_vec3_muladds((float *)(hands ? s->hands_dir : s->head_dir), w, sum);
+			covered += w;
+		}
+		index = (index + EB_FORWARD_HISTORY_CAPACITY - 1) % EB_FORWARD_HISTORY_CAPACITY;
+	}
+	float length = glm_vec3_norm(sum);
+	if (!(length > 1e-6f)) {
+		glm_vec3_zero(out_mean);
+		return 0.0f;
+	}
+	glm_vec3_scale(sum, 1.0f / length, out_mean);
+	return covered / EB_FORWARD_WINDOW_SECONDS;
+}
+
+static float stability(const vec3 newest, const vec3 mean, float coverage, float lo, float hi)
+{
+	if (coverage <= 0.0f)
+		return 0.0f;
+	float deviation = glm_vec3_angle((float *)newest, (float *)mean);
+	return glm_smoothstep(EB_HISTORY_COVERAGE_LO, EB_HISTORY_COVERAGE_HI, coverage) *
+	       (1.0f - glm_smoothstep(lo, hi, deviation));
+}
+
+/* Angle between a direction and a line (no sense), in [0, pi/2]. */
+static float line_angle(const vec3 dir, const vec3 line)
+{
+	float a = glm_vec3_angle((float *)dir, (float *)line);
+	return glm_min(a, GLM_PIf - a);
+}
+
+float eb_forward_history_step(eb_forward_history_state *state, const eb_forward_frame *frame, float dt)
+{
+	if (dt > 0.0f)
+		push(state, frame, dt);
+	if (!frame->head_ok)
+		return state->yaw; /* case 1: no head, keep */
+	if (!state->has_yaw) {
+		state->yaw = eb_forward_yaw_of(frame->head_dir);
+		state->has_yaw = true;
+		return state->yaw;
+	}
+	if (!(dt > 0.0f))
+		return state->yaw;
+
+	vec3 mean_head;
+	float coverage = window_mean(state, false, mean_head);
+	const eb_forward_sample *newest = &state->samples[state->newest];
+	float head_stable = stability(newest->head_dir, mean_head, coverage,
+	                              EB_HISTORY_HEAD_STABLE_LO, EB_HISTORY_HEAD_STABLE_HI);
+	if (head_stable <= 0.0f)
+		return state->yaw; /* case 1: head unstable, keep */
+	float head_yaw = eb_forward_yaw_of(mean_head);
+
+	/* Case 2 (hands unstable): rate_blend toward blend_target.
+	 * Case 3 (both stable): rate_head toward the head forward. */
+	float rate_blend = head_stable;
+	float blend_target = head_yaw;
+	float rate_head = 0.0f;
+
+	vec3 mean_hands;
+	float hands_coverage = frame->hands_ok ? window_mean(state, true, mean_hands) : 0.0f;
+	if (hands_coverage > 0.0f) {
+		float hands_stable = stability(newest->hands_dir, mean_hands, hands_coverage,
+		                               EB_HISTORY_HANDS_STABLE_LO, EB_HISTORY_HANDS_STABLE_HI);
+		float agree = 1.0f - glm_smoothstep(EB_HISTORY_AGREE_LO, EB_HISTORY_AGREE_HI,
+		                                    glm_vec3_angle(mean_head, mean_hands));
+
+		float side_known = glm_smoothstep(EB_HISTORY_SIDE_KNOWN_LO, EB_HISTORY_SIDE_KNOWN_HI,
+		                                  glm_vec3_dot(mean_head, mean_hands));
+		float hands_yaw = eb_forward_yaw_of(mean_hands);
+		float blended = head_yaw + 0.5f * side_known * eb_forward_wrap(hands_yaw - head_yaw);
+		blend_target = blended + agree * eb_forward_wrap(head_yaw - blended);
+
+		float a_cross = line_angle(frame->head_dir, frame->hand_line);
+		float cross_ok = 1.0f - glm_smoothstep(EB_HISTORY_CROSS_LO, EB_HISTORY_CROSS_HI,
+		                                       GLM_PI_2f - a_cross);
+		vec3 to_left;
+		glm_vec3_sub((float *)frame->hand[EB_SIDE_LEFT], (float *)frame->head_position, to_left);
+		to_left[1] = 0.0f;
+		float linear_ok = 0.0f;
+		if (glm_vec3_norm(to_left) > 0.01f)
+			linear_ok = 1.0f - glm_smoothstep(EB_HISTORY_LINEAR_LO, EB_HISTORY_LINEAR_HI,
+			                                  line_angle(to_left, frame->hand_line));
+		float checks = glm_max(cross_ok, linear_ok) * agree;
+
+		rate_blend = head_stable * (1.0f - hands_stable);
+		rate_head = head_stable * hands_stable * checks;
+	}
+
+	float rate = rate_blend + rate_head;
+	if (!(rate > 1e-4f))
+		return state->yaw;
+	float delta = (rate_blend * eb_forward_wrap(blend_target - state->yaw) +
+	               rate_head * eb_forward_wrap(head_yaw - state->yaw)) / rate;
+	float alpha = 1.0f - expf(-rate * dt / EB_HISTORY_TIME_CONSTANT);
+	state->yaw = eb_forward_wrap(state->yaw + alpha * delta);
+	return state->yaw;
+}

@@ -1,0 +1,49 @@
+/* Fixed-size state of both body-forward estimators (no heap): embedded in
+ * eb_avatar through forward.h. Fields are private to forward*.c. */
+#ifndef EMBODY_FORWARD_STATE_H
+#define EMBODY_FORWARD_STATE_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include <cglm/types.h>
+
+#include "embody/avatar.h"
+
+/* The reference design averages the last 50 frames; we keep that as a time
+ * window of 50 frames at 90 Hz, so every frame rate sees the same history.
+ * 128 samples hold a whole window up to 230 Hz; faster callers get a window of
+ * the newest 128 samples. */
+#define EB_FORWARD_WINDOW_SECONDS (50.0f / 90.0f)
+#define EB_FORWARD_HISTORY_CAPACITY 128
+
+typedef struct eb_forward_sample {
+	vec3 head_dir;  /* horizontal unit head forward, stage */
+	vec3 hands_dir; /* horizontal unit perpendicular to the hand line, on the head's side */
+	float dt;       /* seconds this sample stands for */
+	bool head_ok;
+	bool hands_ok;
+} eb_forward_sample;
+
+typedef struct eb_forward_history_state {
+	eb_forward_sample samples[EB_FORWARD_HISTORY_CAPACITY];
+	int newest; /* index of the newest sample */
+	int count;  /* samples stored, <= capacity */
+	float yaw;
+	bool has_yaw;
+} eb_forward_history_state;
+
+typedef struct eb_forward_slerp_state {
+	float yaw;
+	bool has_yaw;
+} eb_forward_slerp_state;
+
+typedef struct eb_forward_state {
+	eb_forward_history_state history;
+	eb_forward_slerp_state slerp;
+	eb_forward_kind kind; /* estimator of the previous step, to hand its yaw over on a switch */
+	float yaw;            /* last returned yaw */
+	bool has_yaw;
+} eb_forward_state;
+
+#endif
