@@ -2,6 +2,9 @@
 # Add a source here only once it exists and compiles.
 solver_inc = include_directories('include', '.')
 solver_sources = files(
+  'config.c',
+  'proportions.c',
+  'skeleton.c',
   'forward.c',
   'forward_history.c',
   'forward_slerp.c',

@@ -3,6 +3,12 @@
 assert(cmocka_dep.found(), 'the tests need libcmocka-dev (tests/run installs it)')
 
 # --- solver [solver area]
+foreach t : ['skeleton']
+  test('solver_' + t,
+    executable('test_solver_' + t, 'solver/test_' + t + '.c',
+      dependencies: [solver_dep, cmocka_dep]),
+    suite: 'solver')
+endforeach
 
 # --- forward estimators [forward area]
 
