@@ -8,6 +8,10 @@
  * calibration_state.h so eb_avatar can embed it. */
 #include "calibration_state.h"
 
+/* Any body value (override, profile) outside this range is refused, metres. */
+#define EB_BODY_PLAUSIBLE_MIN 0.5f
+#define EB_BODY_PLAUSIBLE_MAX 3.0f
+
 /* `body` is the body in force at start; `calibrated` says whether it came from a fit or profile. */
 void eb_calibration_init(eb_calibration *calibration, const eb_calibration_config *config,
                          const eb_body *body, bool calibrated);
@@ -22,11 +26,13 @@ bool eb_calibration_step(eb_calibration *calibration, const eb_input *input,
 
 /* Programmatic control (the extension's calibration function). Returns true when
  * the body in force changed (RESET returns to the default body). */
-bool eb_calibration_command(eb_calibration *calibration, eb_calibration_command command,
-                            eb_body *out_body);
+bool eb_calibration_apply_command(eb_calibration *calibration, eb_calibration_command command,
+                                  eb_body *out_body);
 
-/* Manual override of height and/or arm span (zero fields keep the current value). */
-void eb_calibration_override(eb_calibration *calibration, const eb_body *body, eb_body *out_body);
+/* Manual override of height and/or arm span (zero fields keep the current value;
+ * values outside [EB_BODY_PLAUSIBLE_MIN, EB_BODY_PLAUSIBLE_MAX] or non-finite are
+ * ignored). Returns true when the body in force changed; *out_body holds it. */
+bool eb_calibration_override(eb_calibration *calibration, const eb_body *body, eb_body *out_body);
 
 eb_calibration_state eb_calibration_get_state(const eb_calibration *calibration);
 bool eb_calibration_poll_event(eb_calibration *calibration, eb_calibration_event *out_event);

@@ -2,6 +2,9 @@
 # Add a source here only once it exists and compiles.
 solver_inc = include_directories('include', '.')
 solver_sources = files(
+  'calibration.c',
+  'calibration_capture.c',
+  'calibration_fit.c',
   'config.c',
   'proportions.c',
   'skeleton.c',
