@@ -11,8 +11,18 @@ foreach t : ['skeleton']
 endforeach
 
 # --- forward estimators [forward area]
+test('forward', executable('test_forward', 'forward/test_forward.c',
+    dependencies: [solver_dep, cmocka_dep]),
+  suite: 'forward')
 
 # --- calibration and profile [calibration area]
+calibration_synth = files('calibration/tpose_synth.c')
+foreach t : ['calibration_fit']
+  test(t,
+    executable('test_' + t, 'calibration/test_' + t + '.c', calibration_synth,
+      dependencies: [solver_dep, cmocka_dep]),
+    suite: 'calibration')
+endforeach
 
 # --- arm solvers [ik area]
 
