@@ -21,3 +21,16 @@ embody_trace_dep = declare_dependency(link_with: embody_trace_lib,
 # --- embody-demo, embody-bench [solver area]
 
 # --- shared-memory reader, embody-dump, embody-view [shm area]
+embody_shm_reader_inc = include_directories('shm-reader')
+embody_shm_reader_lib = static_library('embody_shm_reader',
+  files('shm-reader/shm_reader.c', 'shm-reader/shm_json.c'),
+  include_directories: embody_shm_reader_inc,
+  dependencies: [layer_shm_dep, solver_dep, cjson_dep],
+  pic: true)
+embody_shm_reader_dep = declare_dependency(link_with: embody_shm_reader_lib,
+  include_directories: embody_shm_reader_inc,
+  dependencies: [layer_shm_dep, solver_dep, cjson_dep])
+
+executable('embody-dump', 'embody-dump.c',
+  dependencies: [embody_shm_reader_dep],
+  install: true)
