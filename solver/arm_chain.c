@@ -1,0 +1,205 @@
+#include "arm_chain.h"
+
+#include <math.h>
+
+#include <cglm/cglm.h>
+
+#include "arm_twist.h"
+#include "joint_limits.h"
+
+#define EB_ARM_EPSILON 1e-6f
+
+float eb_arm_side_sign(eb_side side)
+{
+	return side == EB_SIDE_LEFT ? -1.0f : 1.0f;
+}
+
+void eb_arm_rest_axis(eb_side side, vec3 out_axis)
+{
+	glm_vec3_copy((vec3){eb_arm_side_sign(side), 0.0f, 0.0f}, out_axis);
+}
+
+void eb_arm_hinge_axis(eb_side side, vec3 out_axis)
+{
+	glm_vec3_copy((vec3){0.0f, eb_arm_side_sign(side), 0.0f}, out_axis);
+}
+
+void eb_arm_chain_lower(eb_side side, const eb_arm_chain *chain, versor out_lower)
+{
+	vec3 hinge;
+	versor flex, upper;
+
+	eb_arm_hinge_axis(side, hinge);
+	glm_quatv(flex, chain->elbow, hinge);
+	glm_quat_copy((float *)chain->upper, upper);
+	glm_quat_mul(upper, flex, out_lower);
+	glm_quat_normalize(out_lower);
+}
+
+void eb_arm_chain_hinge(eb_side side, const eb_arm_chain *chain, vec3 out_hinge)
+{
+	vec3 hinge;
+
+	eb_arm_hinge_axis(side, hinge);
+	glm_quat_rotatev((float *)chain->upper, hinge, out_hinge);
+}
+
+void eb_arm_chain_positions(const eb_arm_goal *goal, const eb_arm_chain *chain,
+                            vec3 out_elbow, vec3 out_wrist)
+{
+	vec3 axis, dir;
+	versor lower;
+
+	eb_arm_rest_axis(goal->side, axis);
+	glm_quat_rotatev((float *)chain->upper, axis, dir);
+	glm_vec3_scale(dir, goal->upper_length, dir);
+	glm_vec3_add((float *)goal->shoulder, dir, out_elbow);
+	eb_arm_chain_lower(goal->side, chain, lower);
+	glm_quat_rotatev(lower, axis, dir);
+	glm_vec3_scale(dir, goal->lower_length, dir);
+	glm_vec3_add(out_elbow, dir, out_wrist);
+}
+
+void eb_arm_chain_from_axes(eb_side side, vec3 bone, vec3 hinge, float elbow,
+                            eb_arm_chain *out_chain)
+{
+	float sign = eb_arm_side_sign(side);
+	vec3 h, third;
+	mat3 m;
+
+	/* columns: the images of +X, +Y, +Z; a = sign*X and h_rest = sign*Y */
+	glm_vec3_copy(hinge, h);
+	glm_vec3_muladds(bone, -glm_vec3_dot(h, bone), h);
+	glm_vec3_normalize(h);
+	glm_vec3_cross(bone, h, third);
+	glm_vec3_scale(bone, sign, m[0]);
+	glm_vec3_scale(h, sign, m[1]);
+	glm_vec3_copy(third, m[2]);
+	glm_mat3_quat(m, out_chain->upper);
+	glm_quat_normalize(out_chain->upper);
+	out_chain->elbow = elbow;
+}
+
+static bool perpendicular_part(vec3 v, vec3 u, float min_length, vec3 out)
+{
+	float len;
+
+	glm_vec3_copy(v, out);
+	glm_vec3_muladds(u, -glm_vec3_dot(v, u), out);
+	len = glm_vec3_norm(out);
+	if (!(len > min_length))
+		return false;
+	glm_vec3_scale(out, 1.0f / len, out);
+	return true;
+}
+
+void eb_arm_pole_direction(const eb_arm_goal *goal, vec3 u, vec3 hinge_hint, vec3 out_n)
+{
+	vec3 to_pole, h, candidate;
+	versor torso;
+
+	glm_vec3_sub((float *)goal->pole, (float *)goal->shoulder, to_pole);
+	if (perpendicular_part(to_pole, u, 1e-4f, out_n))
+		return;
+	/* n = u x h for a hinge h perpendicular to u */
+	if (perpendicular_part(hinge_hint, u, 1e-3f, h)) {
+		glm_vec3_cross(u, h, out_n);
+		return;
+	}
+	glm_quat_copy((float *)goal->torso, torso);
+	eb_arm_hinge_axis(goal->side, candidate);
+	glm_quat_rotatev(torso, candidate, candidate);
+	if (perpendicular_part(candidate, u, 1e-3f, h)) {
+		glm_vec3_cross(u, h, out_n);
+		return;
+	}
+	glm_quat_rotatev(torso, (vec3){0.0f, 0.0f, 1.0f}, candidate);
+	if (perpendicular_part(candidate, u, 1e-3f, out_n))
+		return;
+	glm_vec3_ortho(u, out_n);
+	glm_vec3_normalize(out_n);
+}
+
+void eb_arm_chain_swivel_to_pole(const eb_arm_goal *goal, eb_arm_chain *chain)
+{
+	vec3 elbow, wrist, axis, e, p, cross;
+	versor turn, turned;
+	float len, angle;
+
+	eb_arm_chain_positions(goal, chain, elbow, wrist);
+	glm_vec3_sub(wrist, (float *)goal->shoulder, axis);
+	len = glm_vec3_norm(axis);
+	if (!(len > EB_ARM_EPSILON))
+		return;
+	glm_vec3_scale(axis, 1.0f / len, axis);
+	glm_vec3_sub(elbow, (float *)goal->shoulder, e);
+	glm_vec3_sub((float *)goal->pole, (float *)goal->shoulder, p);
+	if (!perpendicular_part(e, axis, 1e-5f, e) || !perpendicular_part(p, axis, 1e-4f, p))
+		return;
+	glm_vec3_cross(e, p, cross);
+	angle = atan2f(glm_vec3_dot(cross, axis), glm_vec3_dot(e, p));
+	glm_quatv(turn, angle, axis);
+	glm_quat_mul(turn, chain->upper, turned);
+	glm_quat_normalize_to(turned, chain->upper);
+}
+
+void eb_arm_chain_rest(eb_arm_chain *out_chain)
+{
+	glm_quat_identity(out_chain->upper);
+	out_chain->elbow = 0.2f;
+}
+
+void eb_arm_chain_finish(const eb_arm_goal *goal, const eb_arm_chain *chain, eb_arm_pose *out_pose)
+{
+	const eb_joint_limits *limits = eb_joint_limits_default();
+	versor lower, hand;
+
+	eb_arm_chain_positions(goal, chain, out_pose->elbow, out_pose->wrist);
+	glm_quat_copy((float *)chain->upper, out_pose->upper);
+	glm_quat_normalize(out_pose->upper);
+	eb_arm_chain_lower(goal->side, chain, lower);
+	glm_quat_copy((float *)goal->hand, hand);
+	glm_quat_normalize(hand);
+	eb_limit_wrist(limits, goal->side, lower, hand);
+	glm_quat_copy(hand, out_pose->hand);
+	eb_arm_twist_forearm(goal->side, lower, hand, out_pose->lower);
+}
+
+void eb_quat_slerp_short(versor from, versor to, float t, versor out_q)
+{
+	versor target;
+
+	glm_quat_copy(to, target);
+	if (glm_quat_dot(from, target) < 0.0f)
+		glm_vec4_negate(target);
+	glm_quat_slerp(from, target, t, out_q);
+	glm_quat_normalize(out_q);
+}
+
+void eb_arm_chain_mix(const eb_arm_chain *from, const eb_arm_chain *to, float t,
+                      eb_arm_chain *out_chain)
+{
+	float elbow = from->elbow + (to->elbow - from->elbow) * t;
+
+	eb_quat_slerp_short((float *)from->upper, (float *)to->upper, t, out_chain->upper);
+	out_chain->elbow = elbow;
+}
+
+void eb_arm_chain_to_local(const eb_arm_goal *goal, const eb_arm_chain *stage, eb_arm_chain *out_local)
+{
+	versor inv, local;
+
+	glm_quat_conjugate((float *)goal->torso, inv);
+	glm_quat_mul(inv, (float *)stage->upper, local);
+	glm_quat_normalize_to(local, out_local->upper);
+	out_local->elbow = stage->elbow;
+}
+
+void eb_arm_chain_to_stage(const eb_arm_goal *goal, const eb_arm_chain *local, eb_arm_chain *out_stage)
+{
+	versor stage;
+
+	glm_quat_mul((float *)goal->torso, (float *)local->upper, stage);
+	glm_quat_normalize_to(stage, out_stage->upper);
+	out_stage->elbow = local->elbow;
+}

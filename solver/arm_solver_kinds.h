@@ -1,0 +1,20 @@
+/* The arm solvers behind eb_arm_solver_step. Chains are in stage space.
+ * `warm` is the solver's starting pose (its previous result, or the pose
+ * being blended from); NULL when there is no history. Each returns the
+ * iterations it used. The goal must be finite with unit quaternions and
+ * positive lengths (eb_arm_solver_step checks). */
+#ifndef EMBODY_ARM_SOLVER_KINDS_H
+#define EMBODY_ARM_SOLVER_KINDS_H
+
+#include "arm_chain.h"
+
+int eb_two_bone_solve(const eb_arm_goal *goal, const eb_arm_chain *warm, eb_arm_chain *out_chain);
+
+/* dt drives the optional damping (params->ccd_damping_seconds). */
+int eb_ccd_solve(const eb_arm_goal *goal, const eb_arm_params *params, const eb_arm_chain *warm,
+                 float dt, eb_arm_chain *out_chain);
+
+int eb_fabrik_solve(const eb_arm_goal *goal, const eb_arm_params *params, const eb_arm_chain *warm,
+                    eb_arm_chain *out_chain);
+
+#endif

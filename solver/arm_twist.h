@@ -1,0 +1,25 @@
+/* Swing-twist decomposition and the forearm's share of the hand's twist. */
+#ifndef EMBODY_ARM_TWIST_H
+#define EMBODY_ARM_TWIST_H
+
+#include "embody/avatar.h"
+
+/* q = swing * twist, where twist is a rotation about the unit `axis` and swing
+ * moves `axis` along the shortest arc. */
+void eb_swing_twist(versor q, vec3 axis, versor out_swing, versor out_twist);
+
+/* Signed angle in (-pi, pi] of a rotation about `axis` (unit). */
+float eb_twist_angle(versor twist, vec3 axis);
+
+/* Fraction of the hand's twist about the forearm that the forearm bone takes,
+ * so that a skinned forearm does not candy-wrap at the wrist. */
+#define EB_FOREARM_TWIST_SHARE 0.5f
+
+/* The forearm orientation to output: `lower` (the hinge-only forearm) turned
+ * about its own axis by EB_FOREARM_TWIST_SHARE of `hand`'s twist relative to
+ * it. The twist is measured from the thumb-up hand, so the one discontinuity
+ * (the share flipping sign) sits at a hand rotated 180 degrees from thumb-up
+ * about the forearm, which an arm cannot reach by forearm rotation alone. */
+void eb_arm_twist_forearm(eb_side side, versor lower, versor hand, versor out_lower);
+
+#endif

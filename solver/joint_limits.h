@@ -1,0 +1,49 @@
+/* Anatomical joint limits of the arm, applied inside every solver's iteration.
+ *
+ * Elbow: a hinge (see arm_chain.h for the axis), flexion in [elbow_min,
+ * elbow_max]; negative flexion would bend the elbow backwards.
+ * Shoulder: the upper arm's orientation relative to the torso, split into a
+ * swing and a twist about the bone measured from a neutral orientation: the
+ * rest (T-pose) arm turned forward by shoulder_cone_forward about the hinge
+ * axis. The swing is limited to a cone of half-angle shoulder_swing_max, the
+ * twist to [shoulder_twist_min, shoulder_twist_max], positive = external
+ * rotation (a forearm bent forward turns up) on both sides.
+ * Wrist: the hand's swing away from the forearm axis is at most
+ * wrist_swing_max; its twist is free (the forearm shares it, arm_twist.h). */
+#ifndef EMBODY_JOINT_LIMITS_H
+#define EMBODY_JOINT_LIMITS_H
+
+#include <stdbool.h>
+
+#include "embody/avatar.h"
+
+typedef struct eb_joint_limits {
+	float elbow_min;             /* radians */
+	float elbow_max;
+	float shoulder_cone_forward;
+	float shoulder_swing_max;
+	float shoulder_twist_min;
+	float shoulder_twist_max;
+	float wrist_swing_max;
+} eb_joint_limits;
+
+const eb_joint_limits *eb_joint_limits_default(void);
+
+float eb_limit_elbow(const eb_joint_limits *limits, float elbow);
+
+/* The shoulder's swing (angle from the cone axis) and anatomical twist of a
+ * stage-space upper-arm orientation. */
+void eb_limit_shoulder_measure(const eb_joint_limits *limits, eb_side side, versor torso,
+                               versor upper, float *out_swing, float *out_twist);
+
+/* Clamps a stage-space upper-arm orientation into the shoulder's range.
+ * Returns true when it had to change it. */
+bool eb_limit_shoulder(const eb_joint_limits *limits, eb_side side, versor torso, versor upper);
+
+/* Angle between the forearm axis and the hand's. */
+float eb_limit_wrist_measure(eb_side side, versor lower, versor hand);
+
+/* Clamps the hand's swing relative to the (hinge-only) forearm `lower`. */
+bool eb_limit_wrist(const eb_joint_limits *limits, eb_side side, versor lower, versor hand);
+
+#endif

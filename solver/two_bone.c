@@ -1,0 +1,52 @@
+/* The analytic two-bone solver: the law of cosines gives the elbow flexion and
+ * the shoulder's angle off the shoulder-to-goal line; the pole picks the plane. */
+#include <math.h>
+
+#include <cglm/cglm.h>
+
+#include "arm_solver_kinds.h"
+#include "joint_limits.h"
+
+int eb_two_bone_solve(const eb_arm_goal *goal, const eb_arm_chain *warm, eb_arm_chain *out_chain)
+{
+	const eb_joint_limits *limits = eb_joint_limits_default();
+	float l1 = goal->upper_length, l2 = goal->lower_length;
+	float reach_max = l1 + l2;
+	float reach_min = sqrtf(fmaxf(l1 * l1 + l2 * l2 + 2.0f * l1 * l2 * cosf(limits->elbow_max), 0.0f));
+	float dist, cos_elbow, cos_shoulder, sin_shoulder, elbow;
+	eb_arm_chain start;
+	vec3 u, n, hint, bone, hinge;
+
+	if (warm)
+		start = *warm;
+	else
+		eb_arm_chain_to_stage(goal, &(eb_arm_chain){GLM_QUAT_IDENTITY_INIT, 0.0f}, &start);
+	eb_arm_chain_hinge(goal->side, &start, hint);
+
+	glm_vec3_sub((float *)goal->wrist, (float *)goal->shoulder, u);
+	dist = glm_vec3_norm(u);
+	if (dist > 1e-6f) {
+		glm_vec3_scale(u, 1.0f / dist, u);
+	} else {
+		/* goal on the shoulder: keep the previous reach direction */
+		vec3 elbow_pos, wrist_pos;
+		eb_arm_chain_positions(goal, &start, elbow_pos, wrist_pos);
+		glm_vec3_sub(wrist_pos, (float *)goal->shoulder, u);
+		glm_vec3_normalize(u);
+	}
+	dist = glm_clamp(dist, reach_min, reach_max);
+
+	cos_elbow = (dist * dist - l1 * l1 - l2 * l2) / (2.0f * l1 * l2);
+	elbow = eb_limit_elbow(limits, acosf(glm_clamp(cos_elbow, -1.0f, 1.0f)));
+	cos_shoulder = glm_clamp((l1 * l1 + dist * dist - l2 * l2) / (2.0f * l1 * dist), -1.0f, 1.0f);
+	sin_shoulder = sqrtf(fmaxf(1.0f - cos_shoulder * cos_shoulder, 0.0f));
+
+	eb_arm_pole_direction(goal, u, hint, n);
+	glm_vec3_scale(u, cos_shoulder, bone);
+	glm_vec3_muladds(n, sin_shoulder, bone);
+	glm_vec3_normalize(bone);
+	glm_vec3_cross(n, u, hinge);
+	eb_arm_chain_from_axes(goal->side, bone, hinge, elbow, out_chain);
+	eb_limit_shoulder(limits, goal->side, (float *)goal->torso, out_chain->upper);
+	return 1;
+}
