@@ -64,6 +64,7 @@ void eb_forward_history_reset(eb_forward_history_state *state, float yaw, bool h
 {
 	state->newest = EB_FORWARD_HISTORY_CAPACITY - 1;
 	state->count = 0;
+	state->last_rate = 0.0f;
 	state->yaw = yaw;
 	state->has_yaw = has_yaw;
 }
@@ -91,7 +92,10 @@ static void push(eb_forward_history_state *state, const eb_forward_frame *frame,
 }
 
 /* Time-weighted mean direction over the window; returns the fraction of the
- * window covered by usable samples (0 when the directions cancel out). */
+ * window covered by usable samples (0 when the directions cancel out). A
+ * sample stands for the interval since the previous one, taken at the
+ * interval's middle (trapezoid rule): weighting the newest value alone would
+ * lead the mean by dt/2, which differs between frame rates. */
 static float window_mean(const eb_forward_history_state *state, bool hands, vec3 out_mean)
 {
 	float remaining = EB_FORWARD_WINDOW_SECONDS;
@@ -100,13 +104,23 @@ static float window_mean(const eb_forward_history_state *state, bool hands, vec3
 	int index = state->newest;
 	for (int i = 0; i < state->count && remaining > 0.0f; i++) {
 		const eb_forward_sample *s = &state->samples[index];
+		int older_index = (index + EB_FORWARD_HISTORY_CAPACITY - 1) % EB_FORWARD_HISTORY_CAPACITY;
+		const eb_forward_sample *older = i + 1 < state->count ? &state->samples[older_index] : NULL;
 		float w = glm_min(s->dt, remaining);
 		remaining -= w;
-		if (hands ? s->hands_ok : s->head_ok) {
-			glm_vec3_muladds((float *)(hands ? s->hands_dir : s->head_dir), w, sum);
+		bool ok = hands ? s->hands_ok : s->head_ok;
+		if (ok) {
+			const float *value = hands ? s->hands_dir : s->head_dir;
+			bool older_ok = older && (hands ? older->hands_ok : older->head_ok);
+			if (older_ok) {
+				glm_vec3_muladds((float *)value, 0.5f * w, sum);
+				glm_vec3_muladds((float *)(hands ? older->hands_dir : older->head_dir), 0.5f * w, sum);
+			} else {
+				glm_vec3_muladds((float *)value, w, sum);
+			}
 			covered += w;
 		}
-		index = (index + EB_FORWARD_HISTORY_CAPACITY - 1) % EB_FORWARD_HISTORY_CAPACITY;
+		index = older_index;
 	}
 	float length = glm_vec3_norm(sum);
 	if (!(length > 1e-6f)) {
@@ -137,8 +151,10 @@ float eb_forward_history_step(eb_forward_history_state *state, const eb_forward_
 {
 	if (dt > 0.0f)
 		push(state, frame, dt);
-	if (!frame->head_ok)
+	if (!frame->head_ok) {
+		state->last_rate = 0.0f;
 		return state->yaw; /* case 1: no head, keep */
+	}
 	if (!state->has_yaw) {
 		state->yaw = eb_forward_yaw_of(frame->head_dir);
 		state->has_yaw = true;
@@ -152,8 +168,10 @@ float eb_forward_history_step(eb_forward_history_state *state, const eb_forward_
 	const eb_forward_sample *newest = &state->samples[state->newest];
 	float head_stable = stability(newest->head_dir, mean_head, coverage,
 	                              EB_HISTORY_HEAD_STABLE_LO, EB_HISTORY_HEAD_STABLE_HI);
-	if (head_stable <= 0.0f)
+	if (head_stable <= 0.0f) {
+		state->last_rate = 0.0f;
 		return state->yaw; /* case 1: head unstable, keep */
+	}
 	float head_yaw = eb_forward_yaw_of(mean_head);
 
 	/* Case 2 (hands unstable): rate_blend toward blend_target.
@@ -193,11 +211,15 @@ float eb_forward_history_step(eb_forward_history_state *state, const eb_forward_
 	}
 
 	float rate = rate_blend + rate_head;
+	/* The rates are the lag's speed at this instant; over the step it went
+	 * from the last one to this one (trapezoid again, for the same reason). */
+	float step_rate = 0.5f * (rate + state->last_rate);
+	state->last_rate = rate;
 	if (!(rate > 1e-4f))
 		return state->yaw;
 	float delta = (rate_blend * eb_forward_wrap(blend_target - state->yaw) +
 	               rate_head * eb_forward_wrap(head_yaw - state->yaw)) / rate;
-	float alpha = 1.0f - expf(-rate * dt / EB_HISTORY_TIME_CONSTANT);
+	float alpha = 1.0f - expf(-step_rate * dt / EB_HISTORY_TIME_CONSTANT);
 	state->yaw = eb_forward_wrap(state->yaw + alpha * delta);
 	return state->yaw;
 }

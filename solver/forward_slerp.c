@@ -28,12 +28,15 @@ void eb_forward_slerp_reset(eb_forward_slerp_state *state, float yaw, bool has_y
 {
 	state->yaw = yaw;
 	state->has_yaw = has_yaw;
+	state->has_target = false;
 }
 
 float eb_forward_slerp_step(eb_forward_slerp_state *state, const eb_forward_frame *frame, float dt)
 {
-	if (!frame->head_ok)
+	if (!frame->head_ok) {
+		state->has_target = false;
 		return state->yaw;
+	}
 
 	float head_yaw = eb_forward_yaw_of(frame->head_dir);
 	float target = head_yaw;
@@ -46,12 +49,20 @@ float eb_forward_slerp_step(eb_forward_slerp_state *state, const eb_forward_fram
 		target = head_yaw + w * eb_forward_wrap(hands_yaw - head_yaw);
 	}
 
+	target = eb_forward_wrap(target);
 	if (!state->has_yaw) {
-		state->yaw = eb_forward_wrap(target);
+		state->yaw = target;
+		state->last_target = target;
 		state->has_yaw = true;
 		return state->yaw;
 	}
+	/* The lag follows the target as it was across the step, not at its end
+	 * (which would make a slower frame rate lead by half a frame). */
+	float mid = state->has_target ? state->last_target + 0.5f * eb_forward_wrap(target - state->last_target)
+	                              : target;
+	state->last_target = target;
+	state->has_target = true;
 	float alpha = 1.0f - expf(-dt / EB_SLERP_TIME_CONSTANT);
-	state->yaw = eb_forward_wrap(state->yaw + alpha * eb_forward_wrap(target - state->yaw));
+	state->yaw = eb_forward_wrap(state->yaw + alpha * eb_forward_wrap(mid - state->yaw));
 	return state->yaw;
 }

@@ -29,13 +29,16 @@ typedef struct eb_forward_history_state {
 	eb_forward_sample samples[EB_FORWARD_HISTORY_CAPACITY];
 	int newest; /* index of the newest sample */
 	int count;  /* samples stored, <= capacity */
+	float last_rate; /* the lag's rate at the previous step */
 	float yaw;
 	bool has_yaw;
 } eb_forward_history_state;
 
 typedef struct eb_forward_slerp_state {
 	float yaw;
+	float last_target; /* the previous step's target yaw */
 	bool has_yaw;
+	bool has_target;
 } eb_forward_slerp_state;
 
 typedef struct eb_forward_state {

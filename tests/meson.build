@@ -33,3 +33,6 @@ endforeach
 # --- layer [layer area]
 
 # --- shared memory [shm area]
+test('shm_block', executable('test_shm_block', 'shm/test_shm_block.c',
+    dependencies: [embody_shm_reader_dep, cmocka_dep]),
+  suite: 'shm')
