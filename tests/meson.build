@@ -17,7 +17,7 @@ test('forward', executable('test_forward', 'forward/test_forward.c',
 
 # --- calibration and profile [calibration area]
 calibration_synth = files('calibration/tpose_synth.c')
-foreach t : ['calibration_fit']
+foreach t : ['calibration_fit', 'calibration_machine']
   test(t,
     executable('test_' + t, 'calibration/test_' + t + '.c', calibration_synth,
       dependencies: [solver_dep, cmocka_dep]),
@@ -34,5 +34,8 @@ endforeach
 
 # --- shared memory [shm area]
 test('shm_block', executable('test_shm_block', 'shm/test_shm_block.c',
+    dependencies: [embody_shm_reader_dep, cmocka_dep]),
+  suite: 'shm')
+test('shm_writer', executable('test_shm_writer', 'shm/test_shm_writer.c',
     dependencies: [embody_shm_reader_dep, cmocka_dep]),
   suite: 'shm')
