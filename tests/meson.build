@@ -39,3 +39,6 @@ test('shm_block', executable('test_shm_block', 'shm/test_shm_block.c',
 test('shm_writer', executable('test_shm_writer', 'shm/test_shm_writer.c',
     dependencies: [embody_shm_reader_dep, cmocka_dep]),
   suite: 'shm')
+test('shm_stress', executable('test_shm_stress', 'shm/test_shm_stress.c',
+    dependencies: [embody_shm_reader_dep]),
+  suite: 'shm', timeout: 120)

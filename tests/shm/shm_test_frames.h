@@ -54,8 +54,9 @@ static inline uint64_t test_frame_checksum(const ebl_shm_frame *f, uint32_t join
 	memcpy(&copy, f, offsetof(ebl_shm_frame, joints) + joint_count * sizeof(ebl_shm_joint));
 	copy.publish_monotonic_ns = 0;
 	const unsigned char *p = (const unsigned char *)&copy;
+	size_t bytes = offsetof(ebl_shm_frame, joints) + joint_count * sizeof(ebl_shm_joint);
 	uint64_t h = 0xcbf29ce484222325ull;
-	for (size_t i = 0; i < sizeof(copy); i++)
+	for (size_t i = 0; i < bytes; i++)
 		h = (h ^ p[i]) * 0x100000001b3ull;
 	return h;
 }
