@@ -1,9 +1,13 @@
 /* The documented defaults of eb_config (docs/skeleton.md repeats them). */
+#include <math.h>
+#include <stdbool.h>
 #include <string.h>
 
 #include <cglm/cglm.h>
 
+#include "config_sanitize.h"
 #include "embody/avatar.h"
+#include "input_guard.h"
 #include "pose.h"
 #include "proportions.h"
 
@@ -68,4 +72,77 @@ eb_config_init_default(eb_config *out_config)
 	c->calibration.advance_button = EB_BUTTON_RIGHT_A;
 	c->calibration.cancel_button = EB_BUTTON_RIGHT_B;
 	c->calibration.capture_seconds = 0.5f;
+}
+
+static bool
+number_ok(float value, float lo, float hi)
+{
+	return isfinite(value) && value >= lo && value <= hi;
+}
+
+static int
+fix_number(float *value, float lo, float hi, float fallback)
+{
+	if (number_ok(*value, lo, hi))
+		return 0;
+	*value = fallback;
+	return 1;
+}
+
+static int
+fix_pose(eb_pose *pose, const eb_pose *fallback)
+{
+	eb_pose clean;
+	/* An offset of more than a metre between a tracked device and a joint is a mistake. */
+	if (eb_guard_pose(pose, &clean) && glm_vec3_norm(clean.position) <= 1.0f) {
+		*pose = clean;
+		return 0;
+	}
+	*pose = *fallback;
+	return 1;
+}
+
+int
+eb_config_sanitize(const eb_config *config, eb_config *out_config)
+{
+	eb_config d;
+	eb_config_init_default(&d);
+	eb_config *c = out_config;
+	*c = *config;
+	int fixed = 0;
+	if ((int)c->arm_solver < 0 || c->arm_solver >= EB_ARM_SOLVER_COUNT) {
+		c->arm_solver = d.arm_solver;
+		fixed++;
+	}
+	if ((int)c->forward < 0 || c->forward >= EB_FORWARD_COUNT) {
+		c->forward = d.forward;
+		fixed++;
+	}
+	fixed += fix_pose(&c->view_to_head, &d.view_to_head);
+	for (int side = 0; side < EB_SIDE_COUNT; side++)
+		fixed += fix_pose(&c->grip_to_wrist[side], &d.grip_to_wrist[side]);
+	fixed += fix_number(&c->body_back_shift, 0.0f, 0.2f, d.body_back_shift);
+	fixed += fix_number(&c->ccd_damping_seconds, 0.0f, 5.0f, d.ccd_damping_seconds);
+	if (c->ik_max_iterations < 1 || c->ik_max_iterations > 1000) {
+		c->ik_max_iterations = d.ik_max_iterations;
+		fixed++;
+	}
+	fixed += fix_number(&c->ik_tolerance, 1e-6f, 0.1f, d.ik_tolerance);
+	fixed += fix_number(&c->solver_blend_seconds, 0.0f, 10.0f, d.solver_blend_seconds);
+	/* Zero is "no override"; anything else must be a plausible body. */
+	if (c->body_override.height != 0.0f)
+		fixed += fix_number(&c->body_override.height, 0.5f, 3.0f, 0.0f);
+	if (c->body_override.arm_span != 0.0f)
+		fixed += fix_number(&c->body_override.arm_span, 0.5f, 3.0f, 0.0f);
+	eb_calibration_config *cal = &c->calibration;
+	if ((int)cal->advance_button < 0 || cal->advance_button >= EB_BUTTON_COUNT) {
+		cal->advance_button = d.calibration.advance_button;
+		fixed++;
+	}
+	if ((int)cal->cancel_button < 0 || cal->cancel_button >= EB_BUTTON_COUNT) {
+		cal->cancel_button = d.calibration.cancel_button;
+		fixed++;
+	}
+	fixed += fix_number(&cal->capture_seconds, 0.05f, 10.0f, d.calibration.capture_seconds);
+	return fixed;
 }

@@ -5,6 +5,7 @@ solver_sources = files(
   'calibration.c',
   'calibration_capture.c',
   'calibration_fit.c',
+  'avatar.c',
   'body_placement.c',
   'config.c',
   'input_guard.c',

@@ -49,6 +49,19 @@ eb_pose_transform_point(const eb_pose *pose, const vec3 p, vec3 out_point)
 	glm_vec3_add(out_point, (float *)pose->position, out_point);
 }
 
+/* Shortest-path slerp that stays unit length (cglm 0.8.8 lerps the unflipped
+ * `from` when the two are nearly opposite in sign, which can pass through zero). */
+static inline void
+eb_quat_slerp(const versor from, const versor to, float t, versor out_q)
+{
+	versor a;
+	glm_quat_copy((float *)from, a);
+	if (glm_quat_dot(a, (float *)to) < 0.0f)
+		glm_vec4_negate(a);
+	glm_quat_slerp(a, (float *)to, t, out_q);
+	glm_quat_normalize(out_q);
+}
+
 /* Yaw about +Y (0 = facing -Z) of a rotation R_y(yaw). */
 static inline void
 eb_quat_yaw(float yaw, versor out_q)

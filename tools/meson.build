@@ -19,6 +19,15 @@ embody_trace_dep = declare_dependency(link_with: embody_trace_lib,
 # --- bvh2trace [bvh area]
 
 # --- embody-demo, embody-bench [solver area]
+embody_motion_lib = static_library('embody_motion',
+  files('scripted_motion.c', 'solver_options.c'),
+  dependencies: [solver_dep],
+  pic: true)
+embody_motion_dep = declare_dependency(link_with: embody_motion_lib,
+  include_directories: include_directories('.'),
+  dependencies: [solver_dep])
+executable('embody-demo', 'embody-demo.c', dependencies: [embody_motion_dep], install: true)
+executable('embody-bench', 'embody-bench.c', dependencies: [embody_motion_dep], install: true)
 
 # --- shared-memory reader, embody-dump, embody-view [shm area]
 embody_shm_reader_inc = include_directories('shm-reader')

@@ -1,0 +1,338 @@
+/* eb_avatar: the per-frame glue. One step: guard the input, derive the wrist
+ * points, run calibration, estimate the body yaw, place head and torso, solve
+ * both arms, publish joints with flags. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cglm/cglm.h>
+
+#include "avatar_internal.h"
+#include "body_placement.h"
+#include "config_sanitize.h"
+#include "pole.h"
+#include "pose.h"
+#include "skeleton.h"
+
+#define EB_FLAGS_VALID (EB_JOINT_ORIENTATION_VALID | EB_JOINT_POSITION_VALID)
+#define EB_FLAGS_TRACKED (EB_FLAGS_VALID | EB_JOINT_ORIENTATION_TRACKED | EB_JOINT_POSITION_TRACKED)
+/* A relaxed arm hangs with the elbow this much short of straight. */
+#define EB_RELAXED_REACH 0.97f
+
+static const eb_joint arm_joints[EB_SIDE_COUNT][3] = {
+	{EB_JOINT_LEFT_UPPER_ARM, EB_JOINT_LEFT_LOWER_ARM, EB_JOINT_LEFT_HAND},
+	{EB_JOINT_RIGHT_UPPER_ARM, EB_JOINT_RIGHT_LOWER_ARM, EB_JOINT_RIGHT_HAND},
+};
+
+static void
+publish_rest(eb_avatar *a)
+{
+	for (int j = 0; j < EB_JOINT_COUNT; j++) {
+		a->joints[j].pose = a->skeleton.rest[j];
+		a->joints[j].flags = 0;
+	}
+}
+
+static bool
+same_body(const eb_body *x, const eb_body *y)
+{
+	return x->height == y->height && x->arm_span == y->arm_span;
+}
+
+/* requested_body with body_override applied becomes the body in force. */
+static void
+apply_body(eb_avatar *a)
+{
+	eb_body b = a->requested_body;
+	if (a->config.body_override.height > 0.0f)
+		b.height = a->config.body_override.height;
+	if (a->config.body_override.arm_span > 0.0f)
+		b.arm_span = a->config.body_override.arm_span;
+	eb_proportions_from_body(&b, &a->proportions);
+	eb_body now = {.height = a->proportions.height, .arm_span = a->proportions.arm_span};
+	if (same_body(&now, &a->body))
+		return;
+	a->body = now;
+	eb_skeleton_build(&a->proportions, &a->skeleton);
+	a->skeleton_changed++;
+	if (!a->has_head)
+		publish_rest(a);
+}
+
+static void
+reset_motion(eb_avatar *a)
+{
+	eb_forward_init(&a->forward);
+	for (int side = 0; side < EB_SIDE_COUNT; side++) {
+		eb_arm_solver_init(&a->arm[side]);
+		eb_arm_guard_init(&a->arm_guard[side]);
+	}
+	eb_pose_identity(&a->P_stage_head);
+	a->has_head = false;
+	a->body_yaw = 0.0f;
+	publish_rest(a);
+}
+
+eb_avatar *
+eb_avatar_create(const eb_config *config, const eb_body *body)
+{
+	eb_avatar *a = calloc(1, sizeof(*a));
+	if (a == NULL)
+		return NULL;
+	eb_config defaults;
+	eb_config_init_default(&defaults);
+	eb_config_sanitize(config != NULL ? config : &defaults, &a->config);
+
+	eb_proportions p;
+	eb_proportions_from_body(body, &p);
+	a->requested_body = (eb_body){.height = p.height, .arm_span = p.arm_span};
+	apply_body(a);
+	a->skeleton_changed = 0;
+	bool calibrated = body != NULL && (body->height > 0.0f || body->arm_span > 0.0f);
+	eb_calibration_init(&a->calibration, &a->config.calibration, &a->body, calibrated);
+	reset_motion(a);
+	return a;
+}
+
+void
+eb_avatar_destroy(eb_avatar *avatar)
+{
+	free(avatar);
+}
+
+void
+eb_avatar_set_config(eb_avatar *avatar, const eb_config *config)
+{
+	if (avatar == NULL || config == NULL)
+		return;
+	eb_config_sanitize(config, &avatar->config);
+	eb_calibration_set_config(&avatar->calibration, &avatar->config.calibration);
+	apply_body(avatar);
+}
+
+void
+eb_avatar_set_body(eb_avatar *avatar, const eb_body *body)
+{
+	if (avatar == NULL || body == NULL)
+		return;
+	eb_body in_force;
+	if (eb_calibration_override(&avatar->calibration, body, &in_force)) {
+		avatar->requested_body = in_force;
+		apply_body(avatar);
+	}
+}
+
+void
+eb_avatar_reset(eb_avatar *avatar)
+{
+	if (avatar != NULL)
+		reset_motion(avatar);
+}
+
+/* The relaxed pose of a lost arm, in the body frame at the shoulder: hanging
+ * down beside the body, palm in. */
+static void
+relaxed_goal(const eb_avatar *a, eb_side side, eb_pose *out_pose)
+{
+	const float out = side == EB_SIDE_LEFT ? -1.0f : 1.0f;
+	float reach = EB_RELAXED_REACH * (a->proportions.upper_arm_length + a->proportions.lower_arm_length);
+	out_pose->position[0] = 0.04f * out;
+	out_pose->position[1] = -sqrtf(reach * reach - 0.04f * 0.04f);
+	out_pose->position[2] = 0.0f;
+	glm_quatv(out_pose->orientation, -out * GLM_PI_2f, (vec3){0.0f, 0.0f, 1.0f});
+}
+
+static bool
+finite_pose(const eb_pose *p)
+{
+	return isfinite(p->position[0]) && isfinite(p->position[1]) && isfinite(p->position[2]) &&
+	       isfinite(p->orientation[0]) && isfinite(p->orientation[1]) &&
+	       isfinite(p->orientation[2]) && isfinite(p->orientation[3]);
+}
+
+static void
+solve_arm(eb_avatar *a, eb_side side, const eb_pose *P_stage_wrist, bool tracked, float dt,
+          eb_pose out_joints[EB_JOINT_COUNT])
+{
+	const eb_joint *jt = arm_joints[side];
+	const eb_pose *chest = &out_joints[EB_JOINT_CHEST];
+	eb_pose P_stage_body;
+	eb_quat_yaw(a->body_yaw, P_stage_body.orientation);
+	glm_vec3_copy(out_joints[jt[0]].position, P_stage_body.position);
+
+	eb_pose rest, goal;
+	relaxed_goal(a, side, &rest);
+	eb_arm_guard_step(&a->arm_guard[side], tracked, P_stage_wrist, &P_stage_body, &rest, dt, &goal);
+
+	eb_arm_goal g;
+	g.side = side;
+	glm_vec3_copy(P_stage_body.position, g.shoulder);
+	glm_quat_copy((float *)chest->orientation, g.torso);
+	glm_vec3_copy(goal.position, g.wrist);
+	glm_quat_copy(goal.orientation, g.hand);
+	g.upper_length = a->proportions.upper_arm_length;
+	g.lower_length = a->proportions.lower_arm_length;
+
+	eb_pole_frame frame;
+	glm_vec3_copy((float *)chest->position, frame.chest);
+	glm_quat_copy(P_stage_body.orientation, frame.body);
+	glm_vec3_copy(P_stage_body.position, frame.shoulder);
+	frame.shoulder_half_width = a->proportions.clavicle_length;
+	frame.arm_length = g.upper_length + g.lower_length;
+	eb_pole_target(side, &frame, g.wrist, g.pole, NULL);
+
+	const eb_arm_params params = {
+		.max_iterations = a->config.ik_max_iterations,
+		.tolerance = a->config.ik_tolerance,
+		.ccd_damping_seconds = a->config.ccd_damping_seconds,
+		.blend_seconds = a->config.solver_blend_seconds,
+	};
+	eb_arm_pose arm;
+	eb_arm_solver_step(&a->arm[side], a->config.arm_solver, &g, &params, dt, &arm);
+
+	/* Positions by forward kinematics from the orientations, so bone lengths hold. */
+	eb_pose *upper = &out_joints[jt[0]], *lower = &out_joints[jt[1]], *hand = &out_joints[jt[2]];
+	glm_quat_copy(arm.upper, upper->orientation);
+	glm_quat_normalize(upper->orientation);
+	glm_quat_copy(arm.lower, lower->orientation);
+	glm_quat_normalize(lower->orientation);
+	glm_quat_copy(arm.hand, hand->orientation);
+	glm_quat_normalize(hand->orientation);
+	eb_pose_transform_point(upper, a->skeleton.rest_local[jt[1]].position, lower->position);
+	eb_pose_transform_point(lower, a->skeleton.rest_local[jt[2]].position, hand->position);
+}
+
+void
+eb_avatar_step(eb_avatar *avatar, const eb_input *input, float dt)
+{
+	eb_avatar *a = avatar;
+	if (a == NULL)
+		return;
+	dt = eb_guard_dt(dt);
+	a->time += dt;
+	eb_input in;
+	if (input != NULL) {
+		eb_guard_input(input, &in);
+	} else {
+		memset(&in, 0, sizeof(in));
+		eb_pose_identity(&in.head);
+		eb_pose_identity(&in.grip[0]);
+		eb_pose_identity(&in.grip[1]);
+	}
+
+	eb_pose P_stage_wrist[EB_SIDE_COUNT];
+	vec3 wrist[EB_SIDE_COUNT];
+	for (int side = 0; side < EB_SIDE_COUNT; side++) {
+		eb_pose_compose(&in.grip[side], &a->config.grip_to_wrist[side], &P_stage_wrist[side]);
+		glm_vec3_copy(P_stage_wrist[side].position, wrist[side]);
+	}
+
+	eb_body fitted;
+	if (eb_calibration_step(&a->calibration, &in, (const vec3 *)wrist, in.grip_valid, dt, &fitted)) {
+		a->requested_body = fitted;
+		apply_body(a);
+	}
+
+	if (in.head_valid) {
+		eb_pose_compose(&in.head, &a->config.view_to_head, &a->P_stage_head);
+		a->has_head = true;
+	}
+	if (!a->has_head) {
+		publish_rest(a);
+		return;
+	}
+
+	eb_forward_input fwd;
+	fwd.head = in.head;
+	fwd.head_valid = in.head_valid;
+	for (int side = 0; side < EB_SIDE_COUNT; side++) {
+		glm_vec3_copy(wrist[side], fwd.hand[side]);
+		fwd.hand_valid[side] = in.grip_valid[side];
+	}
+	float yaw = eb_forward_step(&a->forward, a->config.forward, &fwd, dt);
+	if (isfinite(yaw))
+		a->body_yaw = yaw;
+
+	eb_pose P[EB_JOINT_COUNT];
+	eb_body_place(&a->skeleton, &a->P_stage_head, a->body_yaw, a->config.body_back_shift, P);
+	for (int side = 0; side < EB_SIDE_COUNT; side++)
+		solve_arm(a, (eb_side)side, &P_stage_wrist[side], in.grip_valid[side], dt, P);
+
+	/* A non-finite joint means a bug upstream: keep the previous frame rather than publish it. */
+	for (int j = 0; j < EB_JOINT_COUNT; j++)
+		if (!finite_pose(&P[j]))
+			return;
+
+	uint32_t torso_flags = in.head_valid ? EB_FLAGS_TRACKED : EB_FLAGS_VALID;
+	for (int j = 0; j < EB_JOINT_COUNT; j++) {
+		a->joints[j].pose = P[j];
+		a->joints[j].flags = torso_flags;
+	}
+	for (int side = 0; side < EB_SIDE_COUNT; side++) {
+		uint32_t arm_flags = in.head_valid && in.grip_valid[side] ? EB_FLAGS_TRACKED : EB_FLAGS_VALID;
+		for (int k = 0; k < 3; k++)
+			a->joints[arm_joints[side][k]].flags = arm_flags;
+	}
+}
+
+const eb_joint_state *
+eb_avatar_joints(const eb_avatar *avatar)
+{
+	return avatar->joints;
+}
+
+bool
+eb_avatar_is_active(const eb_avatar *avatar)
+{
+	return avatar->has_head;
+}
+
+float
+eb_avatar_body_yaw(const eb_avatar *avatar)
+{
+	return avatar->body_yaw;
+}
+
+eb_body
+eb_avatar_body(const eb_avatar *avatar)
+{
+	return avatar->body;
+}
+
+const eb_skeleton *
+eb_avatar_skeleton(const eb_avatar *avatar)
+{
+	return &avatar->skeleton;
+}
+
+uint32_t
+eb_avatar_skeleton_changed_count(const eb_avatar *avatar)
+{
+	return avatar->skeleton_changed;
+}
+
+void
+eb_avatar_calibration_command(eb_avatar *avatar, eb_calibration_command command)
+{
+	if (avatar == NULL)
+		return;
+	eb_body in_force;
+	if (eb_calibration_apply_command(&avatar->calibration, command, &in_force)) {
+		avatar->requested_body = in_force;
+		apply_body(avatar);
+	}
+}
+
+eb_calibration_state
+eb_avatar_calibration_state(const eb_avatar *avatar)
+{
+	return eb_calibration_get_state(&avatar->calibration);
+}
+
+bool
+eb_avatar_poll_calibration_event(eb_avatar *avatar, eb_calibration_event *out_event)
+{
+	if (avatar == NULL || out_event == NULL)
+		return false;
+	return eb_calibration_poll_event(&avatar->calibration, out_event);
+}

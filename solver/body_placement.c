@@ -1,0 +1,109 @@
+#include "body_placement.h"
+
+#include <math.h>
+
+#include <cglm/cglm.h>
+
+#include "pose.h"
+
+#define EB_NECK_TWIST_SHARE 0.5f
+#define EB_MAX_SHIFT_OF_UPPER_SPINE 0.8f
+
+static float
+wrap_angle(float a)
+{
+	return atan2f(sinf(a), cosf(a));
+}
+
+float
+eb_head_yaw(const versor head_orientation)
+{
+	vec3 fwd = {0.0f, 0.0f, -1.0f}, up = {0.0f, 1.0f, 0.0f};
+	glm_quat_rotatev((float *)head_orientation, fwd, fwd);
+	glm_quat_rotatev((float *)head_orientation, up, up);
+	/* Looking down, the top of the head points where the face did. */
+	float x = fwd[0] - fwd[1] * up[0];
+	float z = fwd[2] - fwd[1] * up[2];
+	if (x * x + z * z < 1e-12f)
+		return 0.0f;
+	return atan2f(-x, -z);
+}
+
+void
+eb_body_place(const eb_skeleton *skeleton, const eb_pose *P_stage_head, float body_yaw,
+              float back_shift, eb_pose out_joints[EB_JOINT_COUNT])
+{
+	const float *rest_neck = skeleton->rest_local[EB_JOINT_NECK].position;   /* chest -> neck */
+	const float *rest_head = skeleton->rest_local[EB_JOINT_HEAD].position;   /* neck -> head */
+	const float neck_length = glm_vec3_norm((float *)rest_head);
+	const float upper_spine = glm_vec3_norm((float *)rest_neck);
+	vec3 up = {0.0f, 1.0f, 0.0f};
+	eb_pose *j = out_joints;
+
+	versor q_body;
+	eb_quat_yaw(body_yaw, q_body);
+	vec3 fwd = {-sinf(body_yaw), 0.0f, -cosf(body_yaw)};
+
+	j[EB_JOINT_HEAD] = *P_stage_head;
+	const float *head = P_stage_head->position;
+
+	/* Neck: from the head joint down, halfway toward the head's own down axis. */
+	vec3 head_up, neck_up;
+	glm_quat_rotatev((float *)P_stage_head->orientation, up, head_up);
+	glm_vec3_add(head_up, up, neck_up);
+	if (glm_vec3_norm2(neck_up) < 1e-6f)
+		glm_vec3_copy(up, neck_up);
+	glm_vec3_normalize(neck_up);
+	eb_pose *neck = &j[EB_JOINT_NECK];
+	glm_vec3_scale(neck_up, -neck_length, neck->position);
+	glm_vec3_add(neck->position, (float *)head, neck->position);
+
+	float twist = body_yaw + EB_NECK_TWIST_SHARE * wrap_angle(eb_head_yaw(P_stage_head->orientation) - body_yaw);
+	versor swing, q_twist;
+	glm_quat_from_vecs(up, neck_up, swing);
+	eb_quat_yaw(twist, q_twist);
+	glm_quat_mul(swing, q_twist, neck->orientation);
+
+	/* Chest: back_shift behind the base of the neck, the upper spine leaning forward to it. */
+	float shift = back_shift;
+	if (!(shift > 0.0f))
+		shift = 0.0f;
+	if (shift > EB_MAX_SHIFT_OF_UPPER_SPINE * upper_spine)
+		shift = EB_MAX_SHIFT_OF_UPPER_SPINE * upper_spine;
+	vec3 spine_dir, v;
+	glm_vec3_scale(up, sqrtf(upper_spine * upper_spine - shift * shift), spine_dir);
+	glm_vec3_muladds(fwd, shift, spine_dir);
+	glm_vec3_scale(spine_dir, 1.0f / upper_spine, spine_dir);
+	eb_pose *chest = &j[EB_JOINT_CHEST];
+	glm_vec3_scale(spine_dir, -upper_spine, v);
+	glm_vec3_add(neck->position, v, chest->position);
+	versor lean;
+	glm_quat_from_vecs(up, spine_dir, lean);
+	glm_quat_mul(lean, q_body, chest->orientation);
+
+	/* Spine and hips hang straight below the chest. */
+	const eb_joint column[] = {EB_JOINT_SPINE, EB_JOINT_HIPS};
+	eb_joint child = EB_JOINT_CHEST;
+	for (int i = 0; i < 2; i++) {
+		eb_pose *p = &j[column[i]];
+		glm_quat_copy(q_body, p->orientation);
+		glm_quat_rotatev(q_body, (float *)skeleton->rest_local[child].position, v);
+		glm_vec3_sub(j[child].position, v, p->position);
+		child = column[i];
+	}
+
+	eb_pose *root = &j[EB_JOINT_ROOT];
+	glm_quat_copy(q_body, root->orientation);
+	glm_vec3_copy(j[EB_JOINT_HIPS].position, root->position);
+	root->position[1] = 0.0f;
+
+	const eb_joint clavicle[EB_SIDE_COUNT] = {EB_JOINT_LEFT_CLAVICLE, EB_JOINT_RIGHT_CLAVICLE};
+	const eb_joint shoulder[EB_SIDE_COUNT] = {EB_JOINT_LEFT_UPPER_ARM, EB_JOINT_RIGHT_UPPER_ARM};
+	for (int side = 0; side < EB_SIDE_COUNT; side++) {
+		eb_pose *c = &j[clavicle[side]];
+		glm_quat_copy(chest->orientation, c->orientation);
+		eb_pose_transform_point(chest, skeleton->rest_local[clavicle[side]].position, c->position);
+		eb_pose_transform_point(c, skeleton->rest_local[shoulder[side]].position,
+		                        j[shoulder[side]].position);
+	}
+}
