@@ -1,1 +1,18 @@
 # --- layer manifests [layer area]
+# The build tree gets manifests naming the built library by its absolute path
+# (XR_API_LAYER_PATH=build/manifest); `meson install` gets ones naming the
+# installed library, in share/openxr/1/api_layers/{explicit,implicit}.d.
+layer_library_name = 'libXrApiLayer_embody.so'
+manifest_installed_library = get_option('prefix') / get_option('libdir') / layer_library_name
+manifest_build_library = meson.project_build_root() / 'layer' / layer_library_name
+manifest_api_layers_dir = get_option('datadir') / 'openxr' / '1' / 'api_layers'
+foreach kind : ['', '_implicit']
+  template = 'XrApiLayer_embody' + kind + '.json.in'
+  configure_file(input: template, output: 'XrApiLayer_embody' + kind + '.json',
+    configuration: {'LIBRARY_PATH': manifest_build_library, 'IMPLEMENTATION_VERSION': '1'})
+  installed = configure_file(input: template, output: 'XrApiLayer_embody' + kind + '.installed.json',
+    configuration: {'LIBRARY_PATH': manifest_installed_library, 'IMPLEMENTATION_VERSION': '1'})
+  install_data(installed,
+    install_dir: manifest_api_layers_dir / (kind == '' ? 'explicit.d' : 'implicit.d'),
+    rename: 'XrApiLayer_embody.json')
+endforeach

@@ -1,0 +1,115 @@
+#include "avatar_bridge.h"
+
+#include <string.h>
+
+#include <cglm/quat.h>
+#include <cglm/vec3.h>
+
+void ebl_pose_from_xr(const XrPosef *pose, eb_pose *out_pose)
+{
+	out_pose->orientation[0] = pose->orientation.x;
+	out_pose->orientation[1] = pose->orientation.y;
+	out_pose->orientation[2] = pose->orientation.z;
+	out_pose->orientation[3] = pose->orientation.w;
+	out_pose->position[0] = pose->position.x;
+	out_pose->position[1] = pose->position.y;
+	out_pose->position[2] = pose->position.z;
+}
+
+void ebl_pose_to_xr(const eb_pose *pose, XrPosef *out_pose)
+{
+	out_pose->orientation.x = pose->orientation[0];
+	out_pose->orientation.y = pose->orientation[1];
+	out_pose->orientation.z = pose->orientation[2];
+	out_pose->orientation.w = pose->orientation[3];
+	out_pose->position.x = pose->position[0];
+	out_pose->position.y = pose->position[1];
+	out_pose->position.z = pose->position[2];
+}
+
+void ebl_pose_compose(const eb_pose *P_a_b, const eb_pose *P_b_c, eb_pose *out_P_a_c)
+{
+	versor q_a_b, q_b_c;
+	vec3 p_b_c, rotated;
+	glm_quat_copy((float *)P_a_b->orientation, q_a_b);
+	glm_quat_copy((float *)P_b_c->orientation, q_b_c);
+	glm_vec3_copy((float *)P_b_c->position, p_b_c);
+	glm_quat_rotatev(q_a_b, p_b_c, rotated);
+	glm_vec3_add(rotated, (float *)P_a_b->position, out_P_a_c->position);
+	glm_quat_mul(q_a_b, q_b_c, out_P_a_c->orientation);
+	glm_quat_normalize(out_P_a_c->orientation);
+}
+
+bool ebl_location_valid(const XrSpaceLocation *location)
+{
+	const XrSpaceLocationFlags both = XR_SPACE_LOCATION_POSITION_VALID_BIT | XR_SPACE_LOCATION_ORIENTATION_VALID_BIT;
+	return (location->locationFlags & both) == both;
+}
+
+void ebl_input_from_xr(const XrSpaceLocation *P_stage_view, const XrSpaceLocation P_stage_grip[EB_SIDE_COUNT],
+                       bool advance, bool cancel, const eb_calibration_config *calibration,
+                       eb_input *out_input)
+{
+	memset(out_input, 0, sizeof(*out_input));
+	out_input->head_valid = ebl_location_valid(P_stage_view);
+	ebl_pose_from_xr(&P_stage_view->pose, &out_input->head);
+	for (int side = 0; side < EB_SIDE_COUNT; side++) {
+		out_input->grip_valid[side] = ebl_location_valid(&P_stage_grip[side]);
+		ebl_pose_from_xr(&P_stage_grip[side].pose, &out_input->grip[side]);
+	}
+	if ((unsigned)calibration->advance_button < EB_BUTTON_COUNT)
+		out_input->buttons[calibration->advance_button] = advance;
+	if ((unsigned)calibration->cancel_button < EB_BUTTON_COUNT)
+		out_input->buttons[calibration->cancel_button] |= cancel;
+}
+
+void ebl_joints_to_xr(const eb_joint_state joints[EB_JOINT_COUNT], const eb_pose *P_base_stage,
+                      bool base_tracked, XrAvatarJointLocationEMBODYX out_joints[EB_JOINT_COUNT])
+{
+	const XrSpaceLocationFlags tracked =
+		XR_SPACE_LOCATION_POSITION_TRACKED_BIT | XR_SPACE_LOCATION_ORIENTATION_TRACKED_BIT;
+	for (int j = 0; j < EB_JOINT_COUNT; j++) {
+		eb_pose P_base_joint;
+		ebl_pose_compose(P_base_stage, &joints[j].pose, &P_base_joint);
+		ebl_pose_to_xr(&P_base_joint, &out_joints[j].pose);
+		XrSpaceLocationFlags flags = joints[j].flags;
+		if (!base_tracked)
+			flags &= ~tracked;
+		out_joints[j].locationFlags = flags;
+	}
+}
+
+void ebl_skeleton_to_xr(const eb_skeleton *skeleton, XrAvatarSkeletonJointEMBODYX out_joints[EB_JOINT_COUNT])
+{
+	for (int j = 0; j < EB_JOINT_COUNT; j++) {
+		out_joints[j].joint = j;
+		out_joints[j].parentJoint = skeleton->parent[j];
+		ebl_pose_to_xr(&skeleton->rest[j], &out_joints[j].pose);
+	}
+}
+
+void ebl_event_to_xr(const eb_calibration_event *event, XrAvatarTrackerEMBODYX tracker,
+                     uint32_t skeleton_changed_count, XrEventDataAvatarCalibrationChangedEMBODYX *out_event)
+{
+	memset(out_event, 0, sizeof(*out_event));
+	out_event->type = XR_TYPE_EVENT_DATA_AVATAR_CALIBRATION_CHANGED_EMBODYX;
+	out_event->next = NULL;
+	out_event->tracker = tracker;
+	out_event->state = (XrAvatarCalibrationStateEMBODYX)event->state;
+	out_event->previousState = (XrAvatarCalibrationStateEMBODYX)event->previous;
+	out_event->reason = (XrAvatarCalibrationReasonEMBODYX)event->reason;
+	out_event->height = event->body.height;
+	out_event->armSpan = event->body.arm_span;
+	out_event->seated = event->seated ? XR_TRUE : XR_FALSE;
+	out_event->skeletonChangedCount = skeleton_changed_count;
+}
+
+_Static_assert((int)EB_JOINT_COUNT == (int)XR_AVATAR_JOINT_COUNT_EMBODYX, "joint sets differ");
+_Static_assert(EB_JOINT_RIGHT_HAND == (int)XR_AVATAR_JOINT_RIGHT_HAND_EMBODYX, "joint order differs");
+_Static_assert(EB_CALIBRATION_FAILED == (int)XR_AVATAR_CALIBRATION_STATE_FAILED_EMBODYX, "states differ");
+_Static_assert(EB_CALIBRATION_REASON_RATIO_OUT_OF_RANGE ==
+                   (int)XR_AVATAR_CALIBRATION_REASON_RATIO_OUT_OF_RANGE_EMBODYX,
+               "reasons differ");
+_Static_assert(EB_CALIBRATION_RESET == (int)XR_AVATAR_CALIBRATION_COMMAND_RESET_EMBODYX, "commands differ");
+/* The joint flags equal XrSpaceLocationFlags bit for bit (avatar.h); the
+ * OpenXR bits are const variables in C, so tests check that instead. */

@@ -1,0 +1,37 @@
+/* OpenXR poses and structs <-> solver input and output. Pure conversions: the
+ * solver never sees OpenXR, and nothing here calls the runtime. */
+#ifndef EBL_AVATAR_BRIDGE_H
+#define EBL_AVATAR_BRIDGE_H
+
+#include <stdbool.h>
+
+#include <openxr/openxr.h>
+
+#include "embody/XR_EMBODYX_avatar_pose.h"
+#include "embody/avatar.h"
+
+void ebl_pose_from_xr(const XrPosef *pose, eb_pose *out_pose);
+void ebl_pose_to_xr(const eb_pose *pose, XrPosef *out_pose);
+/* P_a_c = P_a_b ∘ P_b_c */
+void ebl_pose_compose(const eb_pose *P_a_b, const eb_pose *P_b_c, eb_pose *out_P_a_c);
+
+/* True when a location has a valid position and orientation. */
+bool ebl_location_valid(const XrSpaceLocation *location);
+
+/* Solver input from the located headset and grips (all in the solver's space)
+ * and the two calibration buttons, mapped onto the configured eb_buttons. */
+void ebl_input_from_xr(const XrSpaceLocation *P_stage_view, const XrSpaceLocation P_stage_grip[EB_SIDE_COUNT],
+                       bool advance, bool cancel, const eb_calibration_config *calibration,
+                       eb_input *out_input);
+
+/* Joints in the base space: P_base_joint = P_base_stage ∘ P_stage_joint. The
+ * flags are the joint's, with the tracked bits kept only when `base_tracked`. */
+void ebl_joints_to_xr(const eb_joint_state joints[EB_JOINT_COUNT], const eb_pose *P_base_stage,
+                      bool base_tracked, XrAvatarJointLocationEMBODYX out_joints[EB_JOINT_COUNT]);
+
+void ebl_skeleton_to_xr(const eb_skeleton *skeleton, XrAvatarSkeletonJointEMBODYX out_joints[EB_JOINT_COUNT]);
+
+void ebl_event_to_xr(const eb_calibration_event *event, XrAvatarTrackerEMBODYX tracker,
+                     uint32_t skeleton_changed_count, XrEventDataAvatarCalibrationChangedEMBODYX *out_event);
+
+#endif

@@ -1,0 +1,77 @@
+/* The session's avatar: created with the session, stepped once per distinct
+ * time from the layer's own VIEW and grip spaces located in its STAGE space. */
+#include "avatar_bridge.h"
+#include "hooks.h"
+#include "log.h"
+
+/* Longest step the solver is given: a stall must not fling smoothing state. */
+#define EBL_MAX_STEP_SECONDS 0.25f
+
+void ebl_avatar_start(ebl_session *session)
+{
+	eb_config config;
+	eb_config_init_default(&config);
+	config.calibration.advance_button = EB_BUTTON_RIGHT_A;
+	config.calibration.cancel_button = EB_BUTTON_RIGHT_B;
+	ebl_config_apply(&session->instance->config, &config);
+	session->calibration = config.calibration;
+	session->avatar = eb_avatar_create(&config, NULL);
+	if (!session->avatar)
+		EBL_ERROR("cannot create the avatar solver (out of memory?); avatar inactive for this session");
+}
+
+static void locate(ebl_session *session, XrSpace space, XrTime time, XrSpaceLocation *out_location)
+{
+	*out_location = (XrSpaceLocation){.type = XR_TYPE_SPACE_LOCATION};
+	if (space == XR_NULL_HANDLE ||
+	    XR_FAILED(session->instance->next.LocateSpace(space, session->stage_space, time, out_location)))
+		out_location->locationFlags = 0;
+}
+
+void ebl_session_push_event(ebl_session *session, const eb_calibration_event *event)
+{
+	if (session->tracker_count == 0)
+		return;
+	if (session->event_count == EBL_EVENT_QUEUE) {
+		session->event_head = (session->event_head + 1) % EBL_EVENT_QUEUE;
+		session->event_count--;
+		EBL_DEBUG("calibration event queue full; the oldest event was dropped");
+	}
+	uint32_t slot = (session->event_head + session->event_count) % EBL_EVENT_QUEUE;
+	session->events[slot] = *event;
+	session->event_skeleton_count[slot] = eb_avatar_skeleton_changed_count(session->avatar);
+	session->event_count++;
+}
+
+void ebl_avatar_collect_events(ebl_session *session)
+{
+	eb_calibration_event event;
+	while (eb_avatar_poll_calibration_event(session->avatar, &event)) {
+		if (event.state == EB_CALIBRATION_COMPLETE)
+			session->profile_dirty = true;
+		ebl_session_push_event(session, &event);
+	}
+}
+
+void ebl_avatar_update(ebl_session *session, XrTime time)
+{
+	if (!session->avatar || (session->stepped && time == session->stepped_time))
+		return;
+	XrSpaceLocation view, grip[EB_SIDE_COUNT];
+	locate(session, session->view_space, time, &view);
+	for (int side = 0; side < EB_SIDE_COUNT; side++)
+		locate(session, session->grip_space[side], time, &grip[side]);
+	eb_input input;
+	ebl_input_from_xr(&view, grip, session->focused && session->button_advance,
+	                  session->focused && session->button_cancel, &session->calibration, &input);
+	float dt = 0.0f;
+	if (session->stepped && time > session->stepped_time)
+		dt = (float)((double)(time - session->stepped_time) * 1e-9);
+	if (dt > EBL_MAX_STEP_SECONDS)
+		dt = EBL_MAX_STEP_SECONDS;
+	eb_avatar_step(session->avatar, &input, dt);
+	session->stepped = true;
+	session->stepped_time = time;
+	session->step_active = input.head_valid;
+	ebl_avatar_collect_events(session);
+}

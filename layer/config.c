@@ -1,0 +1,341 @@
+#include "config.h"
+
+#include <cJSON.h>
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cglm/quat.h>
+
+#define CONFIG_MAX_BYTES (1 << 20)
+
+static const char *const solver_names[EB_ARM_SOLVER_COUNT] = {"two_bone", "ccd", "fabrik"};
+static const char *const forward_names[EB_FORWARD_COUNT] = {"history", "slerp"};
+
+void ebl_config_init(ebl_config *out_config)
+{
+	memset(out_config, 0, sizeof(*out_config));
+	out_config->shared_memory = true;
+}
+
+static bool name_index(const cJSON *item, const char *const *names, int count, int *out_index)
+{
+	if (!cJSON_IsString(item))
+		return false;
+	for (int i = 0; i < count; i++) {
+		if (strcmp(item->valuestring, names[i]) == 0) {
+			*out_index = i;
+			return true;
+		}
+	}
+	return false;
+}
+
+static bool number_in(const cJSON *item, double lo, double hi, float *out_value)
+{
+	if (!cJSON_IsNumber(item) || !isfinite(item->valuedouble) || item->valuedouble < lo ||
+	    item->valuedouble > hi)
+		return false;
+	*out_value = (float)item->valuedouble;
+	return true;
+}
+
+static bool vector_in(const cJSON *item, int n, double limit, float *out_values)
+{
+	if (!cJSON_IsArray(item) || cJSON_GetArraySize(item) != n)
+		return false;
+	for (int i = 0; i < n; i++) {
+		if (!number_in(cJSON_GetArrayItem(item, i), -limit, limit, &out_values[i]))
+			return false;
+	}
+	return true;
+}
+
+/* {"position": [x, y, z], "orientation": [x, y, z, w]}; both optional. */
+static bool parse_pose(const cJSON *item, eb_pose *out_pose)
+{
+	if (!cJSON_IsObject(item))
+		return false;
+	eb_pose pose = {.orientation = {0, 0, 0, 1}, .position = {0, 0, 0}};
+	for (const cJSON *field = item->child; field; field = field->next) {
+		if (strcmp(field->string, "position") == 0) {
+			if (!vector_in(field, 3, 2.0, pose.position))
+				return false;
+		} else if (strcmp(field->string, "orientation") == 0) {
+			if (!vector_in(field, 4, 1.0, pose.orientation))
+				return false;
+			if (glm_quat_norm(pose.orientation) < 0.5f)
+				return false;
+			glm_quat_normalize(pose.orientation);
+		} else {
+			return false;
+		}
+	}
+	*out_pose = pose;
+	return true;
+}
+
+static bool copy_path(const cJSON *item, char *out, size_t size)
+{
+	if (!cJSON_IsString(item) || item->valuestring[0] != '/' || strlen(item->valuestring) >= size)
+		return false;
+	strcpy(out, item->valuestring);
+	return true;
+}
+
+static void parse_binding(const char *origin, const cJSON *item, ebl_config *config)
+{
+	if (strncmp(item->string, "/interaction_profiles/", 22) != 0 ||
+	    strlen(item->string) >= EBL_CONFIG_PATH_SIZE || !cJSON_IsObject(item)) {
+		EBL_WARN("%s: calibration.bindings.\"%s\" is not an interaction profile path with an object; ignored",
+		         origin, item->string);
+		return;
+	}
+	ebl_config_binding binding = {0};
+	strcpy(binding.profile, item->string);
+	struct {
+		const char *key;
+		char *out;
+	} fields[] = {{"advance", binding.advance},
+	              {"cancel", binding.cancel},
+	              {"grip_left", binding.grip_left},
+	              {"grip_right", binding.grip_right}};
+	for (const cJSON *field = item->child; field; field = field->next) {
+		bool known = false;
+		for (size_t i = 0; i < sizeof(fields) / sizeof(fields[0]); i++) {
+			if (strcmp(field->string, fields[i].key) != 0)
+				continue;
+			known = true;
+			if (!copy_path(field, fields[i].out, EBL_CONFIG_PATH_SIZE)) {
+				EBL_WARN("%s: calibration.bindings.\"%s\".%s must be an input path starting with '/'; "
+				         "profile ignored",
+				         origin, item->string, field->string);
+				return;
+			}
+		}
+		if (!known)
+			EBL_WARN("%s: unknown key calibration.bindings.\"%s\".%s ignored", origin, item->string,
+			         field->string);
+	}
+	ebl_config_binding *slot = (ebl_config_binding *)ebl_config_find_binding(config, binding.profile);
+	if (!slot) {
+		if (config->binding_count == EBL_CONFIG_MAX_PROFILES) {
+			EBL_WARN("%s: more than %d profiles in calibration.bindings; \"%s\" ignored", origin,
+			         EBL_CONFIG_MAX_PROFILES, binding.profile);
+			return;
+		}
+		slot = &config->bindings[config->binding_count++];
+	}
+	*slot = binding;
+}
+
+static void parse_calibration(const char *origin, const cJSON *item, ebl_config *config)
+{
+	if (!cJSON_IsObject(item)) {
+		EBL_WARN("%s: \"calibration\" must be an object; ignored", origin);
+		return;
+	}
+	for (const cJSON *field = item->child; field; field = field->next) {
+		if (strcmp(field->string, "capture_seconds") == 0) {
+			if (number_in(field, 0.05, 10.0, &config->capture_seconds))
+				config->has_capture_seconds = true;
+			else
+				EBL_WARN("%s: calibration.capture_seconds must be a number in [0.05, 10]; default kept",
+				         origin);
+		} else if (strcmp(field->string, "bindings") == 0 && cJSON_IsObject(field)) {
+			for (const cJSON *profile = field->child; profile; profile = profile->next)
+				parse_binding(origin, profile, config);
+		} else if (strcmp(field->string, "bindings") == 0) {
+			EBL_WARN("%s: calibration.bindings must be an object keyed by interaction profile; ignored",
+			         origin);
+		} else {
+			EBL_WARN("%s: unknown key calibration.%s ignored", origin, field->string);
+		}
+	}
+}
+
+static void parse_offsets(const char *origin, const cJSON *item, ebl_config *config)
+{
+	if (!cJSON_IsObject(item)) {
+		EBL_WARN("%s: \"offsets\" must be an object; ignored", origin);
+		return;
+	}
+	for (const cJSON *field = item->child; field; field = field->next) {
+		const char *key = field->string;
+		bool ok = true;
+		if (strcmp(key, "view_to_head") == 0)
+			ok = config->has_view_to_head = parse_pose(field, &config->view_to_head);
+		else if (strcmp(key, "grip_to_wrist_left") == 0)
+			ok = config->has_grip_to_wrist[EB_SIDE_LEFT] =
+				parse_pose(field, &config->grip_to_wrist[EB_SIDE_LEFT]);
+		else if (strcmp(key, "grip_to_wrist_right") == 0)
+			ok = config->has_grip_to_wrist[EB_SIDE_RIGHT] =
+				parse_pose(field, &config->grip_to_wrist[EB_SIDE_RIGHT]);
+		else if (strcmp(key, "body_back_shift") == 0)
+			ok = config->has_body_back_shift = number_in(field, -0.5, 0.5, &config->body_back_shift);
+		else {
+			EBL_WARN("%s: unknown key offsets.%s ignored", origin, key);
+			continue;
+		}
+		if (!ok)
+			EBL_WARN("%s: offsets.%s is not valid (a pose is {\"position\": [x,y,z] within 2 m, "
+			         "\"orientation\": [x,y,z,w]}; body_back_shift a number in [-0.5, 0.5]); default kept",
+			         origin, key);
+	}
+}
+
+static void parse_body(const char *origin, const cJSON *item, ebl_config *config)
+{
+	if (!cJSON_IsObject(item)) {
+		EBL_WARN("%s: \"body\" must be an object; ignored", origin);
+		return;
+	}
+	for (const cJSON *field = item->child; field; field = field->next) {
+		float *out = NULL;
+		if (strcmp(field->string, "height") == 0)
+			out = &config->body_override.height;
+		else if (strcmp(field->string, "arm_span") == 0)
+			out = &config->body_override.arm_span;
+		if (!out) {
+			EBL_WARN("%s: unknown key body.%s ignored", origin, field->string);
+			continue;
+		}
+		if (!number_in(field, 0.5, 2.8, out)) {
+			*out = 0.0f;
+			EBL_WARN("%s: body.%s must be metres in [0.5, 2.8]; not overridden", origin, field->string);
+		}
+	}
+}
+
+bool ebl_config_parse(const char *text, size_t length, const char *origin, ebl_config *config)
+{
+	ebl_config_init(config);
+	cJSON *root = cJSON_ParseWithLength(text, length);
+	if (!cJSON_IsObject(root)) {
+		EBL_ERROR("%s: not a JSON object; using the default configuration", origin);
+		cJSON_Delete(root);
+		return false;
+	}
+	for (const cJSON *item = root->child; item; item = item->next) {
+		const char *key = item->string;
+		int index;
+		if (strcmp(key, "solver") == 0) {
+			if (name_index(item, solver_names, EB_ARM_SOLVER_COUNT, &index)) {
+				config->has_arm_solver = true;
+				config->arm_solver = (eb_arm_solver_kind)index;
+			} else {
+				EBL_WARN("%s: solver must be \"two_bone\", \"ccd\" or \"fabrik\"; default kept", origin);
+			}
+		} else if (strcmp(key, "forward") == 0) {
+			if (name_index(item, forward_names, EB_FORWARD_COUNT, &index)) {
+				config->has_forward = true;
+				config->forward = (eb_forward_kind)index;
+			} else {
+				EBL_WARN("%s: forward must be \"history\" or \"slerp\"; default kept", origin);
+			}
+		} else if (strcmp(key, "calibration") == 0) {
+			parse_calibration(origin, item, config);
+		} else if (strcmp(key, "offsets") == 0) {
+			parse_offsets(origin, item, config);
+		} else if (strcmp(key, "body") == 0) {
+			parse_body(origin, item, config);
+		} else if (strcmp(key, "shared_memory") == 0) {
+			if (cJSON_IsBool(item))
+				config->shared_memory = cJSON_IsTrue(item);
+			else
+				EBL_WARN("%s: shared_memory must be true or false; default (true) kept", origin);
+		} else if (strcmp(key, "log_level") == 0) {
+			ebl_log_level level;
+			if (cJSON_IsString(item) && ebl_log_level_parse(item->valuestring, &level)) {
+				config->has_log_level = true;
+				config->log_level = level;
+			} else {
+				EBL_WARN("%s: log_level must be \"error\", \"warn\", \"info\" or \"debug\"; default kept",
+				         origin);
+			}
+		} else {
+			EBL_WARN("%s: unknown key \"%s\" ignored", origin, key);
+		}
+	}
+	cJSON_Delete(root);
+	return true;
+}
+
+void ebl_config_path(char *out, size_t size)
+{
+	const char *env = getenv("EMBODY_CONFIG");
+	const char *xdg = getenv("XDG_CONFIG_HOME");
+	const char *home = getenv("HOME");
+	int n = -1;
+	if (env && *env)
+		n = snprintf(out, size, "%s", env);
+	else if (xdg && *xdg)
+		n = snprintf(out, size, "%s/embody/config.json", xdg);
+	else if (home && *home)
+		n = snprintf(out, size, "%s/.config/embody/config.json", home);
+	if (n < 0 || (size_t)n >= size)
+		out[0] = '\0';
+}
+
+bool ebl_config_load(ebl_config *out_config)
+{
+	ebl_config_init(out_config);
+	char path[1024];
+	ebl_config_path(path, sizeof(path));
+	if (!path[0])
+		return true;
+	FILE *file = fopen(path, "rbe");
+	if (!file) {
+		if (errno != ENOENT || getenv("EMBODY_CONFIG"))
+			EBL_WARN("cannot read config %s (%s); using defaults", path, strerror(errno));
+		return errno == ENOENT && !getenv("EMBODY_CONFIG");
+	}
+	char *text = malloc(CONFIG_MAX_BYTES);
+	size_t length = text ? fread(text, 1, CONFIG_MAX_BYTES, file) : 0;
+	bool too_big = text && length == CONFIG_MAX_BYTES;
+	fclose(file);
+	if (!text || too_big) {
+		EBL_ERROR("config %s is larger than %d bytes or memory is short; using defaults", path,
+		          CONFIG_MAX_BYTES);
+		free(text);
+		return false;
+	}
+	bool ok = ebl_config_parse(text, length, path, out_config);
+	free(text);
+	if (ok)
+		EBL_INFO("config read from %s", path);
+	return ok;
+}
+
+void ebl_config_apply(const ebl_config *config, eb_config *solver_config)
+{
+	if (config->has_arm_solver)
+		solver_config->arm_solver = config->arm_solver;
+	if (config->has_forward)
+		solver_config->forward = config->forward;
+	if (config->has_capture_seconds)
+		solver_config->calibration.capture_seconds = config->capture_seconds;
+	if (config->has_view_to_head)
+		solver_config->view_to_head = config->view_to_head;
+	for (int side = 0; side < EB_SIDE_COUNT; side++) {
+		if (config->has_grip_to_wrist[side])
+			solver_config->grip_to_wrist[side] = config->grip_to_wrist[side];
+	}
+	if (config->has_body_back_shift)
+		solver_config->body_back_shift = config->body_back_shift;
+	if (config->body_override.height > 0.0f)
+		solver_config->body_override.height = config->body_override.height;
+	if (config->body_override.arm_span > 0.0f)
+		solver_config->body_override.arm_span = config->body_override.arm_span;
+}
+
+const ebl_config_binding *ebl_config_find_binding(const ebl_config *config, const char *profile)
+{
+	for (int i = 0; i < config->binding_count; i++) {
+		if (strcmp(config->bindings[i].profile, profile) == 0)
+			return &config->bindings[i];
+	}
+	return NULL;
+}

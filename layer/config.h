@@ -1,0 +1,69 @@
+/* The layer's configuration file (JSON, cJSON): EMBODY_CONFIG, else
+ * $XDG_CONFIG_HOME/embody/config.json, else ~/.config/embody/config.json.
+ * Every key is optional. Unknown keys are warned about; a bad value is
+ * rejected with a log line and its default kept; the other keys still apply.
+ * No OpenXR here: the layer turns the binding paths into XrPaths. */
+#ifndef EBL_CONFIG_H
+#define EBL_CONFIG_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "embody/avatar.h"
+#include "log.h"
+
+#define EBL_CONFIG_MAX_PROFILES 16
+#define EBL_CONFIG_PATH_SIZE 256
+
+/* Calibration inputs for one interaction profile, replacing the built-in ones. */
+typedef struct ebl_config_binding {
+	char profile[EBL_CONFIG_PATH_SIZE]; /* /interaction_profiles/... */
+	char advance[EBL_CONFIG_PATH_SIZE]; /* boolean input path; "" = none */
+	char cancel[EBL_CONFIG_PATH_SIZE];
+	char grip_left[EBL_CONFIG_PATH_SIZE]; /* pose input paths; "" = .../grip/pose */
+	char grip_right[EBL_CONFIG_PATH_SIZE];
+} ebl_config_binding;
+
+typedef struct ebl_config {
+	bool has_arm_solver;
+	eb_arm_solver_kind arm_solver;
+	bool has_forward;
+	eb_forward_kind forward;
+	bool has_capture_seconds;
+	float capture_seconds;
+	bool has_view_to_head;
+	eb_pose view_to_head;
+	bool has_grip_to_wrist[EB_SIDE_COUNT];
+	eb_pose grip_to_wrist[EB_SIDE_COUNT];
+	bool has_body_back_shift;
+	float body_back_shift;
+	eb_body body_override; /* zero fields: not overridden */
+	bool shared_memory;    /* default true */
+	bool has_log_level;
+	ebl_log_level log_level;
+	int binding_count;
+	ebl_config_binding bindings[EBL_CONFIG_MAX_PROFILES];
+} ebl_config;
+
+/* Defaults: nothing overridden, shared memory on. */
+void ebl_config_init(ebl_config *out_config);
+
+/* Parses JSON text (need not be NUL-terminated). `origin` names it in log lines.
+ * Returns false if the text is not a JSON object; *config is then left at the
+ * defaults. Individual bad keys only log. */
+bool ebl_config_parse(const char *text, size_t length, const char *origin, ebl_config *config);
+
+/* Finds and parses the file; a missing file gives the defaults silently.
+ * Returns false only when a file exists but could not be used. */
+bool ebl_config_load(ebl_config *out_config);
+
+/* Writes the file's path into `out` ("" if no location can be derived). */
+void ebl_config_path(char *out, size_t size);
+
+/* Copies the overridden values onto solver settings. */
+void ebl_config_apply(const ebl_config *config, eb_config *solver_config);
+
+/* The binding for `profile`, or NULL. */
+const ebl_config_binding *ebl_config_find_binding(const ebl_config *config, const char *profile);
+
+#endif

@@ -1,0 +1,245 @@
+/* XR_EMBODYX_avatar_pose: trackers, joint location, skeleton, calibration control.
+ * Errors are the ones the specification gives for the same misuse of a core
+ * function; the layer's own trouble only ever makes the avatar inactive. */
+#include <math.h>
+#include <stdatomic.h>
+#include <string.h>
+
+#include "avatar_bridge.h"
+#include "hooks.h"
+#include "log.h"
+
+#define EBL_MAX_TRACKERS 32
+/* Tracker handles carry a tag so that stray values are not mistaken for ours. */
+#define EBL_TRACKER_TAG 0xEB0D000000000000ull
+
+static pthread_mutex_t tracker_mutex = PTHREAD_MUTEX_INITIALIZER;
+static _Atomic uint64_t tracker_keys[EBL_MAX_TRACKERS];
+static ebl_session *tracker_sessions[EBL_MAX_TRACKERS];
+static uint64_t tracker_serial;
+
+static ebl_session *find_tracker(XrAvatarTrackerEMBODYX tracker, int *out_slot)
+{
+	uint64_t key = (uint64_t)(uintptr_t)tracker;
+	if (key == 0)
+		return NULL;
+	for (int i = 0; i < EBL_MAX_TRACKERS; i++) {
+		if (atomic_load_explicit(&tracker_keys[i], memory_order_acquire) == key) {
+			if (out_slot)
+				*out_slot = i;
+			return tracker_sessions[i];
+		}
+	}
+	return NULL;
+}
+
+static void remove_tracker_slot(int slot)
+{
+	ebl_session *session = tracker_sessions[slot];
+	atomic_store(&tracker_keys[slot], 0);
+	tracker_sessions[slot] = NULL;
+	pthread_mutex_lock(&session->lock);
+	session->tracker_count--;
+	if (session->tracker_count == 0)
+		session->event_count = 0;
+	pthread_mutex_unlock(&session->lock);
+}
+
+XrResult XRAPI_CALL ebl_xrCreateAvatarTrackerEMBODYX(XrSession session, const XrAvatarTrackerCreateInfoEMBODYX *info,
+                                                     XrAvatarTrackerEMBODYX *tracker)
+{
+	ebl_session *record = ebl_session_find(session);
+	if (!record)
+		return XR_ERROR_HANDLE_INVALID;
+	if (!record->instance->extension_enabled)
+		return XR_ERROR_FUNCTION_UNSUPPORTED;
+	if (!info || info->type != XR_TYPE_AVATAR_TRACKER_CREATE_INFO_EMBODYX || !tracker)
+		return XR_ERROR_VALIDATION_FAILURE;
+	pthread_mutex_lock(&tracker_mutex);
+	int slot = -1;
+	for (int i = 0; i < EBL_MAX_TRACKERS && slot < 0; i++) {
+		if (atomic_load(&tracker_keys[i]) == 0)
+			slot = i;
+	}
+	if (slot < 0) {
+		pthread_mutex_unlock(&tracker_mutex);
+		return XR_ERROR_LIMIT_REACHED;
+	}
+	uint64_t key = EBL_TRACKER_TAG | ++tracker_serial;
+	tracker_sessions[slot] = record;
+	pthread_mutex_lock(&record->lock);
+	record->tracker_count++;
+	pthread_mutex_unlock(&record->lock);
+	atomic_store(&tracker_keys[slot], key);
+	pthread_mutex_unlock(&tracker_mutex);
+	*tracker = (XrAvatarTrackerEMBODYX)(uintptr_t)key;
+	return XR_SUCCESS;
+}
+
+XrResult XRAPI_CALL ebl_xrDestroyAvatarTrackerEMBODYX(XrAvatarTrackerEMBODYX tracker)
+{
+	pthread_mutex_lock(&tracker_mutex);
+	int slot;
+	ebl_session *session = find_tracker(tracker, &slot);
+	if (session)
+		remove_tracker_slot(slot);
+	pthread_mutex_unlock(&tracker_mutex);
+	return session ? XR_SUCCESS : XR_ERROR_HANDLE_INVALID;
+}
+
+void ebl_trackers_release(ebl_session *session)
+{
+	pthread_mutex_lock(&tracker_mutex);
+	for (int i = 0; i < EBL_MAX_TRACKERS; i++) {
+		if (atomic_load(&tracker_keys[i]) != 0 && tracker_sessions[i] == session)
+			remove_tracker_slot(i);
+	}
+	pthread_mutex_unlock(&tracker_mutex);
+}
+
+XrAvatarTrackerEMBODYX ebl_tracker_of_session(const ebl_session *session)
+{
+	uint64_t oldest = 0;
+	for (int i = 0; i < EBL_MAX_TRACKERS; i++) {
+		uint64_t key = atomic_load(&tracker_keys[i]);
+		if (key != 0 && tracker_sessions[i] == session && (oldest == 0 || key < oldest))
+			oldest = key;
+	}
+	return (XrAvatarTrackerEMBODYX)(uintptr_t)oldest;
+}
+
+static void fill_inactive(XrAvatarJointLocationsEMBODYX *locations)
+{
+	locations->isActive = XR_FALSE;
+	for (uint32_t j = 0; j < XR_AVATAR_JOINT_COUNT_EMBODYX; j++)
+		locations->jointLocations[j] = (XrAvatarJointLocationEMBODYX){
+			.locationFlags = 0,
+			.pose = {.orientation = {0, 0, 0, 1}},
+		};
+}
+
+XrResult XRAPI_CALL ebl_xrLocateAvatarJointsEMBODYX(XrAvatarTrackerEMBODYX tracker,
+                                                    const XrAvatarJointsLocateInfoEMBODYX *info,
+                                                    XrAvatarJointLocationsEMBODYX *locations)
+{
+	ebl_session *session = find_tracker(tracker, NULL);
+	if (!session)
+		return XR_ERROR_HANDLE_INVALID;
+	if (!info || info->type != XR_TYPE_AVATAR_JOINTS_LOCATE_INFO_EMBODYX || !locations ||
+	    locations->type != XR_TYPE_AVATAR_JOINT_LOCATIONS_EMBODYX ||
+	    locations->jointCount != XR_AVATAR_JOINT_COUNT_EMBODYX || !locations->jointLocations)
+		return XR_ERROR_VALIDATION_FAILURE;
+	if (info->baseSpace == XR_NULL_HANDLE)
+		return XR_ERROR_HANDLE_INVALID;
+	if (info->time <= 0)
+		return XR_ERROR_TIME_INVALID;
+	locations->time = info->time;
+	if (pthread_mutex_trylock(&session->lock) != 0) {
+		fill_inactive(locations);
+		return XR_SUCCESS;
+	}
+	XrResult result = XR_SUCCESS;
+	bool active = false;
+	if (session->avatar) {
+		ebl_avatar_update(session, info->time);
+		XrSpaceLocation P_base_stage = {.type = XR_TYPE_SPACE_LOCATION};
+		XrResult located =
+			session->instance->next.LocateSpace(session->stage_space, info->baseSpace, info->time, &P_base_stage);
+		if (located == XR_ERROR_HANDLE_INVALID || located == XR_ERROR_VALIDATION_FAILURE) {
+			result = located; /* the application's base space is not valid here */
+		} else if (XR_SUCCEEDED(located) && ebl_location_valid(&P_base_stage) && session->step_active &&
+		           eb_avatar_is_active(session->avatar)) {
+			eb_pose base;
+			ebl_pose_from_xr(&P_base_stage.pose, &base);
+			const XrSpaceLocationFlags tracked =
+				XR_SPACE_LOCATION_POSITION_TRACKED_BIT | XR_SPACE_LOCATION_ORIENTATION_TRACKED_BIT;
+			ebl_joints_to_xr(eb_avatar_joints(session->avatar), &base,
+			                 (P_base_stage.locationFlags & tracked) == tracked,
+			                 (XrAvatarJointLocationEMBODYX *)locations->jointLocations);
+			active = true;
+		}
+		eb_body body = eb_avatar_body(session->avatar);
+		locations->skeletonChangedCount = eb_avatar_skeleton_changed_count(session->avatar);
+		locations->calibrationState = (XrAvatarCalibrationStateEMBODYX)eb_avatar_calibration_state(session->avatar);
+		locations->height = body.height;
+		locations->armSpan = body.arm_span;
+	} else {
+		locations->skeletonChangedCount = 0;
+		locations->calibrationState = XR_AVATAR_CALIBRATION_STATE_IDLE_UNCALIBRATED_EMBODYX;
+		locations->height = 0.0f;
+		locations->armSpan = 0.0f;
+	}
+	pthread_mutex_unlock(&session->lock);
+	if (XR_SUCCEEDED(result) && !active)
+		fill_inactive(locations);
+	if (XR_SUCCEEDED(result))
+		locations->isActive = active ? XR_TRUE : XR_FALSE;
+	return result;
+}
+
+XrResult XRAPI_CALL ebl_xrGetAvatarSkeletonEMBODYX(XrAvatarTrackerEMBODYX tracker, XrAvatarSkeletonEMBODYX *skeleton)
+{
+	ebl_session *session = find_tracker(tracker, NULL);
+	if (!session)
+		return XR_ERROR_HANDLE_INVALID;
+	if (!skeleton || skeleton->type != XR_TYPE_AVATAR_SKELETON_EMBODYX ||
+	    skeleton->jointCount != XR_AVATAR_JOINT_COUNT_EMBODYX || !skeleton->joints)
+		return XR_ERROR_VALIDATION_FAILURE;
+	pthread_mutex_lock(&session->lock);
+	if (session->avatar) {
+		ebl_skeleton_to_xr(eb_avatar_skeleton(session->avatar), skeleton->joints);
+		skeleton->skeletonChangedCount = eb_avatar_skeleton_changed_count(session->avatar);
+	} else {
+		for (int j = 0; j < XR_AVATAR_JOINT_COUNT_EMBODYX; j++)
+			skeleton->joints[j] = (XrAvatarSkeletonJointEMBODYX){
+				.joint = j, .parentJoint = -1, .pose = {.orientation = {0, 0, 0, 1}}};
+		skeleton->skeletonChangedCount = 0;
+	}
+	pthread_mutex_unlock(&session->lock);
+	return XR_SUCCESS;
+}
+
+static bool body_value_ok(float value)
+{
+	return isfinite(value) && (value == 0.0f || (value >= 0.5f && value <= 2.8f));
+}
+
+XrResult XRAPI_CALL ebl_xrRequestAvatarCalibrationEMBODYX(XrAvatarTrackerEMBODYX tracker,
+                                                          const XrAvatarCalibrationRequestEMBODYX *request)
+{
+	ebl_session *session = find_tracker(tracker, NULL);
+	if (!session)
+		return XR_ERROR_HANDLE_INVALID;
+	if (!request || request->type != XR_TYPE_AVATAR_CALIBRATION_REQUEST_EMBODYX ||
+	    (unsigned)request->command > XR_AVATAR_CALIBRATION_COMMAND_OVERRIDE_BODY_EMBODYX)
+		return XR_ERROR_VALIDATION_FAILURE;
+	if (request->command == XR_AVATAR_CALIBRATION_COMMAND_OVERRIDE_BODY_EMBODYX &&
+	    (!body_value_ok(request->height) || !body_value_ok(request->armSpan)))
+		return XR_ERROR_VALIDATION_FAILURE;
+	pthread_mutex_lock(&session->lock);
+	if (session->avatar) {
+		if (request->command == XR_AVATAR_CALIBRATION_COMMAND_OVERRIDE_BODY_EMBODYX) {
+			eb_body body = eb_avatar_body(session->avatar);
+			if (request->height > 0.0f)
+				body.height = request->height;
+			if (request->armSpan > 0.0f)
+				body.arm_span = request->armSpan;
+			eb_avatar_set_body(session->avatar, &body);
+			ebl_avatar_collect_events(session);
+			eb_calibration_state state = eb_avatar_calibration_state(session->avatar);
+			eb_calibration_event event = {
+				.state = state,
+				.previous = state,
+				.reason = EB_CALIBRATION_REASON_OVERRIDE,
+				.body = eb_avatar_body(session->avatar),
+			};
+			ebl_session_push_event(session, &event);
+			session->profile_dirty = true;
+		} else {
+			eb_avatar_calibration_command(session->avatar, (eb_calibration_command)request->command);
+			ebl_avatar_collect_events(session);
+		}
+	}
+	pthread_mutex_unlock(&session->lock);
+	return XR_SUCCESS;
+}

@@ -1,0 +1,342 @@
+/* Input injection: our action set beside the application's, as proven layers
+ * do it. Bindings merge into every profile the application suggests (the
+ * runtime keeps the latest suggestion per profile, and each of ours carries the
+ * application's full list plus ours); our own suggestions only if it suggests
+ * none; our set rides along in its single attach and in every sync. When a
+ * merged call fails, the application's own call is repeated unchanged so that
+ * it sees exactly what it would have seen without the layer. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "hooks.h"
+#include "log.h"
+
+/* The most action sets one application xrSyncActions may name for us to join it
+ * without allocating; beyond that we stay out of that sync. */
+#define EBL_MAX_SYNC_SETS 32
+
+typedef struct builtin_profile {
+	const char *profile;
+	const char *advance;
+	const char *cancel;
+} builtin_profile;
+
+static const builtin_profile builtin_profiles[] = {
+	{"/interaction_profiles/oculus/touch_controller", "/user/hand/right/input/a/click",
+	 "/user/hand/right/input/b/click"},
+	{"/interaction_profiles/valve/index_controller", "/user/hand/right/input/a/click",
+	 "/user/hand/right/input/b/click"},
+	{"/interaction_profiles/khr/simple_controller", "/user/hand/right/input/select/click",
+	 "/user/hand/right/input/menu/click"},
+	{"/interaction_profiles/htc/vive_controller", "/user/hand/right/input/trackpad/click",
+	 "/user/hand/right/input/menu/click"},
+	{"/interaction_profiles/microsoft/motion_controller", "/user/hand/right/input/thumbstick/click",
+	 "/user/hand/right/input/menu/click"},
+};
+
+static bool to_path(ebl_instance *instance, const char *text, XrPath *out_path)
+{
+	return XR_SUCCEEDED(instance->next.StringToPath(instance->handle, text, out_path));
+}
+
+static void add_profile(ebl_instance *instance, const char *profile, const char *grip_left, const char *grip_right,
+                        const char *advance, const char *cancel)
+{
+	XrPath profile_path;
+	if (!to_path(instance, profile, &profile_path)) {
+		EBL_WARN("the runtime does not accept the interaction profile path %s; no avatar input from it", profile);
+		return;
+	}
+	ebl_profile_bindings entry = {.profile = profile_path};
+	const struct {
+		const char *path;
+		XrAction action;
+	} inputs[EBL_PROFILE_BINDINGS] = {{grip_left, instance->grip_action},
+	                                  {grip_right, instance->grip_action},
+	                                  {advance, instance->advance_action},
+	                                  {cancel, instance->cancel_action}};
+	for (int i = 0; i < EBL_PROFILE_BINDINGS; i++) {
+		if (!inputs[i].path || !inputs[i].path[0])
+			continue;
+		XrPath binding;
+		if (!to_path(instance, inputs[i].path, &binding)) {
+			EBL_WARN("the runtime does not accept the input path %s; profile %s gets no avatar input",
+			         inputs[i].path, profile);
+			return;
+		}
+		entry.bindings[entry.count++] = (XrActionSuggestedBinding){inputs[i].action, binding};
+	}
+	for (uint32_t i = 0; i < instance->profile_count; i++) {
+		if (instance->profiles[i].profile == profile_path) {
+			instance->profiles[i] = entry;
+			return;
+		}
+	}
+	if (instance->profile_count == EBL_MAX_PROFILES) {
+		EBL_WARN("more than %d interaction profiles; %s ignored", EBL_MAX_PROFILES, profile);
+		return;
+	}
+	instance->profiles[instance->profile_count++] = entry;
+}
+
+static bool create_action(ebl_instance *instance, const char *name, const char *localized, XrActionType type,
+                          XrAction *out_action)
+{
+	XrActionCreateInfo info = {.type = XR_TYPE_ACTION_CREATE_INFO, .actionType = type};
+	strcpy(info.actionName, name);
+	strcpy(info.localizedActionName, localized);
+	if (type == XR_ACTION_TYPE_POSE_INPUT) {
+		info.countSubactionPaths = 2;
+		info.subactionPaths = instance->hand_paths;
+	}
+	XrResult result = instance->next.CreateAction(instance->action_set, &info, out_action);
+	if (XR_FAILED(result))
+		EBL_ERROR("xrCreateAction(%s) failed (%d); avatar inactive", name, result);
+	return XR_SUCCEEDED(result);
+}
+
+void ebl_actions_init(ebl_instance *instance)
+{
+	if (!to_path(instance, "/user/hand/left", &instance->hand_paths[EB_SIDE_LEFT]) ||
+	    !to_path(instance, "/user/hand/right", &instance->hand_paths[EB_SIDE_RIGHT])) {
+		EBL_ERROR("the runtime does not accept /user/hand paths; avatar inactive");
+		return;
+	}
+	XrActionSetCreateInfo set_info = {.type = XR_TYPE_ACTION_SET_CREATE_INFO, .priority = 0};
+	strcpy(set_info.actionSetName, "embody_avatar_layer");
+	strcpy(set_info.localizedActionSetName, "embody avatar (API layer)");
+	XrResult result = instance->next.CreateActionSet(instance->handle, &set_info, &instance->action_set);
+	if (XR_FAILED(result)) {
+		EBL_ERROR("xrCreateActionSet failed (%d); avatar inactive", result);
+		return;
+	}
+	if (!create_action(instance, "embody_grip", "embody grip", XR_ACTION_TYPE_POSE_INPUT, &instance->grip_action) ||
+	    !create_action(instance, "embody_calibrate_advance", "embody calibrate / next", XR_ACTION_TYPE_BOOLEAN_INPUT,
+	                   &instance->advance_action) ||
+	    !create_action(instance, "embody_calibrate_cancel", "embody calibration cancel",
+	                   XR_ACTION_TYPE_BOOLEAN_INPUT, &instance->cancel_action)) {
+		instance->next.DestroyActionSet(instance->action_set);
+		instance->action_set = XR_NULL_HANDLE;
+		return;
+	}
+	const char *grip_left = "/user/hand/left/input/grip/pose";
+	const char *grip_right = "/user/hand/right/input/grip/pose";
+	for (size_t i = 0; i < sizeof(builtin_profiles) / sizeof(builtin_profiles[0]); i++) {
+		const builtin_profile *p = &builtin_profiles[i];
+		if (!ebl_config_find_binding(&instance->config, p->profile))
+			add_profile(instance, p->profile, grip_left, grip_right, p->advance, p->cancel);
+	}
+	for (int i = 0; i < instance->config.binding_count; i++) {
+		const ebl_config_binding *b = &instance->config.bindings[i];
+		add_profile(instance, b->profile, b->grip_left[0] ? b->grip_left : grip_left,
+		            b->grip_right[0] ? b->grip_right : grip_right, b->advance, b->cancel);
+	}
+	instance->actions_ok = true;
+}
+
+static ebl_profile_bindings *find_profile(ebl_instance *instance, XrPath profile)
+{
+	for (uint32_t i = 0; i < instance->profile_count; i++) {
+		if (instance->profiles[i].profile == profile)
+			return &instance->profiles[i];
+	}
+	return NULL;
+}
+
+/* Only when the application suggests nothing: ours alone, every known profile. */
+static void suggest_own(ebl_instance *instance)
+{
+	for (uint32_t i = 0; i < instance->profile_count; i++) {
+		ebl_profile_bindings *p = &instance->profiles[i];
+		XrInteractionProfileSuggestedBinding suggested = {
+			.type = XR_TYPE_INTERACTION_PROFILE_SUGGESTED_BINDING,
+			.interactionProfile = p->profile,
+			.countSuggestedBindings = p->count,
+			.suggestedBindings = p->bindings,
+		};
+		XrResult result = instance->next.SuggestInteractionProfileBindings(instance->handle, &suggested);
+		if (XR_FAILED(result))
+			EBL_DEBUG("own suggestion for profile %u rejected (%d)", i, result);
+	}
+}
+
+XrResult XRAPI_CALL ebl_xrSuggestInteractionProfileBindings(XrInstance instance,
+                                                            const XrInteractionProfileSuggestedBinding *suggested)
+{
+	ebl_instance *record = ebl_instance_find(instance);
+	if (!record)
+		EBL_PASS_UNKNOWN(SuggestInteractionProfileBindings, instance, suggested);
+	PFN_xrSuggestInteractionProfileBindings next = record->next.SuggestInteractionProfileBindings;
+	if (!record->actions_ok || !suggested || suggested->type != XR_TYPE_INTERACTION_PROFILE_SUGGESTED_BINDING ||
+	    (suggested->countSuggestedBindings > 0 && !suggested->suggestedBindings))
+		return next(instance, suggested);
+	ebl_profile_bindings *ours = find_profile(record, suggested->interactionProfile);
+	if (!ours) {
+		XrResult result = next(instance, suggested);
+		if (XR_SUCCEEDED(result))
+			record->app_suggested = true;
+		return result;
+	}
+	uint32_t count = suggested->countSuggestedBindings + ours->count;
+	XrActionSuggestedBinding *merged = malloc(sizeof(*merged) * count);
+	if (!merged)
+		return next(instance, suggested);
+	if (suggested->countSuggestedBindings > 0)
+		memcpy(merged, suggested->suggestedBindings, sizeof(*merged) * suggested->countSuggestedBindings);
+	memcpy(merged + suggested->countSuggestedBindings, ours->bindings, sizeof(*merged) * ours->count);
+	XrInteractionProfileSuggestedBinding down = *suggested;
+	down.countSuggestedBindings = count;
+	down.suggestedBindings = merged;
+	XrResult result = next(instance, &down);
+	free(merged);
+	if (XR_FAILED(result)) {
+		result = next(instance, suggested);
+		if (XR_SUCCEEDED(result))
+			EBL_WARN("the runtime rejected our bindings merged into a profile the application suggests; "
+			         "no avatar input from that profile");
+	} else {
+		ours->app_suggested = true;
+	}
+	if (XR_SUCCEEDED(result))
+		record->app_suggested = true;
+	return result;
+}
+
+static void create_grip_spaces(ebl_session *session)
+{
+	ebl_instance *instance = session->instance;
+	for (int side = 0; side < EB_SIDE_COUNT; side++) {
+		XrActionSpaceCreateInfo info = {
+			.type = XR_TYPE_ACTION_SPACE_CREATE_INFO,
+			.action = instance->grip_action,
+			.subactionPath = instance->hand_paths[side],
+			.poseInActionSpace = {.orientation = {0, 0, 0, 1}},
+		};
+		XrResult result = instance->next.CreateActionSpace(session->handle, &info, &session->grip_space[side]);
+		if (XR_FAILED(result)) {
+			session->grip_space[side] = XR_NULL_HANDLE;
+			EBL_WARN("xrCreateActionSpace for the %s grip failed (%d); that arm relaxes",
+			         side == EB_SIDE_LEFT ? "left" : "right", result);
+		}
+	}
+}
+
+XrResult XRAPI_CALL ebl_xrAttachSessionActionSets(XrSession session, const XrSessionActionSetsAttachInfo *info)
+{
+	ebl_session *record = ebl_session_find(session);
+	if (!record)
+		EBL_PASS_UNKNOWN(AttachSessionActionSets, session, info);
+	ebl_instance *instance = record->instance;
+	PFN_xrAttachSessionActionSets next = instance->next.AttachSessionActionSets;
+	if (!instance->actions_ok || record->own_attached || !info || info->type != XR_TYPE_SESSION_ACTION_SETS_ATTACH_INFO ||
+	    (info->countActionSets > 0 && !info->actionSets)) {
+		XrResult result = next(session, info);
+		if (XR_SUCCEEDED(result))
+			record->app_attached = true;
+		return result;
+	}
+	XrActionSet *sets = malloc(sizeof(*sets) * (info->countActionSets + 1));
+	if (!sets)
+		return next(session, info);
+	if (!instance->app_suggested)
+		suggest_own(instance);
+	if (info->countActionSets > 0)
+		memcpy(sets, info->actionSets, sizeof(*sets) * info->countActionSets);
+	sets[info->countActionSets] = instance->action_set;
+	XrSessionActionSetsAttachInfo down = *info;
+	down.countActionSets = info->countActionSets + 1;
+	down.actionSets = sets;
+	XrResult result = next(session, &down);
+	free(sets);
+	if (XR_FAILED(result)) {
+		EBL_DEBUG("attach with our action set failed (%d); repeating the application's own", result);
+		result = next(session, info);
+	} else {
+		record->own_attached = true;
+		create_grip_spaces(record);
+	}
+	if (XR_SUCCEEDED(result))
+		record->app_attached = true;
+	return result;
+}
+
+static bool read_button(ebl_session *session, XrAction action)
+{
+	XrActionStateGetInfo info = {.type = XR_TYPE_ACTION_STATE_GET_INFO, .action = action};
+	XrActionStateBoolean state = {.type = XR_TYPE_ACTION_STATE_BOOLEAN};
+	if (XR_FAILED(session->instance->next.GetActionStateBoolean(session->handle, &info, &state)))
+		return false;
+	return state.isActive && state.currentState;
+}
+
+static void read_buttons(ebl_session *session, XrResult sync_result)
+{
+	session->focused = sync_result != XR_SESSION_NOT_FOCUSED;
+	if (sync_result != XR_SUCCESS) {
+		session->button_advance = false;
+		session->button_cancel = false;
+		return;
+	}
+	session->button_advance = read_button(session, session->instance->advance_action);
+	session->button_cancel = read_button(session, session->instance->cancel_action);
+}
+
+XrResult XRAPI_CALL ebl_xrSyncActions(XrSession session, const XrActionsSyncInfo *info)
+{
+	ebl_session *record = ebl_session_find(session);
+	if (!record)
+		EBL_PASS_UNKNOWN(SyncActions, session, info);
+	PFN_xrSyncActions next = record->instance->next.SyncActions;
+	record->app_synced = true;
+	if (!record->own_attached || !info || info->type != XR_TYPE_ACTIONS_SYNC_INFO ||
+	    info->countActiveActionSets >= EBL_MAX_SYNC_SETS ||
+	    (info->countActiveActionSets > 0 && !info->activeActionSets))
+		return next(session, info);
+	XrActiveActionSet sets[EBL_MAX_SYNC_SETS];
+	if (info->countActiveActionSets > 0)
+		memcpy(sets, info->activeActionSets, sizeof(*sets) * info->countActiveActionSets);
+	sets[info->countActiveActionSets] = (XrActiveActionSet){record->instance->action_set, XR_NULL_PATH};
+	XrActionsSyncInfo down = *info;
+	down.countActiveActionSets = info->countActiveActionSets + 1;
+	down.activeActionSets = sets;
+	XrResult result = next(session, &down);
+	if (XR_FAILED(result)) {
+		read_buttons(record, result);
+		return next(session, info);
+	}
+	read_buttons(record, result);
+	return result;
+}
+
+void ebl_actions_frame(ebl_session *session)
+{
+	ebl_instance *instance = session->instance;
+	if (!instance->actions_ok)
+		return;
+	if (!session->own_attached && !session->app_attached &&
+	    session->frame_count >= EBL_ATTACH_ALONE_AFTER_FRAMES) {
+		if (!instance->app_suggested)
+			suggest_own(instance);
+		XrSessionActionSetsAttachInfo info = {
+			.type = XR_TYPE_SESSION_ACTION_SETS_ATTACH_INFO,
+			.countActionSets = 1,
+			.actionSets = &instance->action_set,
+		};
+		XrResult result = instance->next.AttachSessionActionSets(session->handle, &info);
+		if (XR_SUCCEEDED(result)) {
+			EBL_INFO("the application has not attached action sets after %u frames; attached ours alone",
+			         EBL_ATTACH_ALONE_AFTER_FRAMES);
+			session->own_attached = true;
+			create_grip_spaces(session);
+		} else {
+			EBL_WARN("attaching our action set alone failed (%d); avatar inactive", result);
+			session->app_attached = true; /* never try again */
+		}
+	}
+	if (session->own_attached && !session->app_synced) {
+		XrActiveActionSet set = {instance->action_set, XR_NULL_PATH};
+		XrActionsSyncInfo info = {.type = XR_TYPE_ACTIONS_SYNC_INFO, .countActiveActionSets = 1,
+		                          .activeActionSets = &set};
+		read_buttons(session, instance->next.SyncActions(session->handle, &info));
+	}
+}

@@ -1,0 +1,83 @@
+/* xrPollEvent: the runtime's events first, ours (calibration changes) when it
+ * has none. Also where the layer notices focus, the interaction profile, and
+ * saves a profile after a calibration (outside the frame calls). */
+#include <string.h>
+
+#include "avatar_bridge.h"
+#include "hooks.h"
+#include "log.h"
+
+static void log_interaction_profile(ebl_session *session)
+{
+	ebl_instance *instance = session->instance;
+	static const char *const hands[EB_SIDE_COUNT] = {"left", "right"};
+	for (int side = 0; side < EB_SIDE_COUNT; side++) {
+		XrInteractionProfileState state = {.type = XR_TYPE_INTERACTION_PROFILE_STATE};
+		char name[XR_MAX_PATH_LENGTH] = "(none)";
+		uint32_t length = 0;
+		if (XR_SUCCEEDED(instance->next.GetCurrentInteractionProfile(session->handle, instance->hand_paths[side],
+		                                                               &state)) &&
+		    state.interactionProfile != XR_NULL_PATH)
+			instance->next.PathToString(instance->handle, state.interactionProfile, sizeof(name), &length, name);
+		EBL_INFO("interaction profile, %s hand: %s", hands[side], name);
+	}
+	session->profile_logged = true;
+}
+
+static void observe(ebl_instance *instance, const XrEventDataBuffer *event)
+{
+	if (event->type == XR_TYPE_EVENT_DATA_SESSION_STATE_CHANGED) {
+		const XrEventDataSessionStateChanged *changed = (const XrEventDataSessionStateChanged *)event;
+		ebl_session *session = ebl_session_find(changed->session);
+		if (session && session->instance == instance)
+			session->focused = changed->state == XR_SESSION_STATE_FOCUSED;
+	} else if (event->type == XR_TYPE_EVENT_DATA_INTERACTION_PROFILE_CHANGED) {
+		const XrEventDataInteractionProfileChanged *changed = (const XrEventDataInteractionProfileChanged *)event;
+		ebl_session *session = ebl_session_find(changed->session);
+		if (session && session->instance == instance && instance->actions_ok && !session->profile_logged)
+			log_interaction_profile(session);
+	}
+}
+
+/* Pops one of our events into `event`; false when there is none. */
+static bool pop_own_event(ebl_instance *instance, XrEventDataBuffer *event)
+{
+	int cursor = 0;
+	ebl_session *session;
+	while ((session = ebl_session_of_instance(instance, &cursor))) {
+		if (pthread_mutex_trylock(&session->lock) != 0)
+			continue;
+		bool popped = false;
+		XrAvatarTrackerEMBODYX tracker = ebl_tracker_of_session(session);
+		if (session->event_count > 0 && tracker != XR_NULL_HANDLE) {
+			XrEventDataAvatarCalibrationChangedEMBODYX out;
+			uint32_t slot = session->event_head;
+			ebl_event_to_xr(&session->events[slot], tracker, session->event_skeleton_count[slot], &out);
+			session->event_head = (slot + 1) % EBL_EVENT_QUEUE;
+			session->event_count--;
+			_Static_assert(sizeof(out) <= sizeof(*event), "our event must fit XrEventDataBuffer");
+			memcpy(event, &out, sizeof(out));
+			popped = true;
+		}
+		pthread_mutex_unlock(&session->lock);
+		if (popped)
+			return true;
+	}
+	return false;
+}
+
+XrResult XRAPI_CALL ebl_xrPollEvent(XrInstance instance, XrEventDataBuffer *event)
+{
+	ebl_instance *record = ebl_instance_find(instance);
+	if (!record)
+		EBL_PASS_UNKNOWN(PollEvent, instance, event);
+	XrResult result = record->next.PollEvent(instance, event);
+	if (result == XR_SUCCESS && event) {
+		observe(record, event);
+		return result;
+	}
+	if (result != XR_EVENT_UNAVAILABLE || !event || event->type != XR_TYPE_EVENT_DATA_BUFFER ||
+	    !record->extension_enabled)
+		return result;
+	return pop_own_event(record, event) ? XR_SUCCESS : result;
+}

@@ -1,0 +1,43 @@
+/* The frame loop: xrWaitFrame notes the predicted display time and drives the
+ * input fallbacks; xrEndFrame is where the newest avatar pose is published. */
+#include "hooks.h"
+#include "log.h"
+
+XrResult XRAPI_CALL ebl_xrWaitFrame(XrSession session, const XrFrameWaitInfo *info, XrFrameState *state)
+{
+	ebl_session *record = ebl_session_find(session);
+	if (!record)
+		EBL_PASS_UNKNOWN(WaitFrame, session, info, state);
+	XrResult result = record->instance->next.WaitFrame(session, info, state);
+	if (XR_SUCCEEDED(result) && state && state->type == XR_TYPE_FRAME_STATE)
+		record->predicted_display_time = state->predictedDisplayTime;
+	if (XR_SUCCEEDED(result)) {
+		record->frame_count++;
+		ebl_actions_frame(record);
+	}
+	return result;
+}
+
+/* The one place the frame's avatar pose is published (shared-memory writer:
+ * add the writer call at the marked line; `session->avatar` holds the pose
+ * stepped at `time`, in the session's STAGE/LOCAL space). */
+static void ebl_publish_frame(ebl_session *session, XrTime time)
+{
+	if (!session->instance->config.shared_memory || time <= 0)
+		return;
+	if (pthread_mutex_trylock(&session->lock) != 0)
+		return;
+	ebl_avatar_update(session, time);
+	/* SHM: publish eb_avatar_joints(session->avatar) here. */
+	pthread_mutex_unlock(&session->lock);
+}
+
+XrResult XRAPI_CALL ebl_xrEndFrame(XrSession session, const XrFrameEndInfo *info)
+{
+	ebl_session *record = ebl_session_find(session);
+	if (!record)
+		EBL_PASS_UNKNOWN(EndFrame, session, info);
+	if (info && info->type == XR_TYPE_FRAME_END_INFO)
+		ebl_publish_frame(record, info->displayTime);
+	return record->instance->next.EndFrame(session, info);
+}

@@ -1,0 +1,50 @@
+/* Instance start-up (config, the once-only log lines, our actions) and teardown. */
+#include <string.h>
+
+#include "hooks.h"
+#include "log.h"
+
+void ebl_instance_start(ebl_instance *instance, const XrInstanceCreateInfo *info)
+{
+	ebl_config_load(&instance->config);
+	if (instance->config.has_log_level)
+		ebl_log_set_default_level(instance->config.log_level);
+
+	XrInstanceProperties properties = {.type = XR_TYPE_INSTANCE_PROPERTIES};
+	if (XR_FAILED(instance->next.GetInstanceProperties(instance->handle, &properties)))
+		strcpy(properties.runtimeName, "(unknown)");
+	EBL_INFO("application \"%.*s\" %u, engine \"%.*s\"; runtime \"%.*s\" %u.%u.%u; extension %s; shared memory %s",
+	         XR_MAX_APPLICATION_NAME_SIZE, info->applicationInfo.applicationName,
+	         info->applicationInfo.applicationVersion, XR_MAX_ENGINE_NAME_SIZE, info->applicationInfo.engineName,
+	         XR_MAX_RUNTIME_NAME_SIZE, properties.runtimeName, XR_VERSION_MAJOR(properties.runtimeVersion),
+	         XR_VERSION_MINOR(properties.runtimeVersion), XR_VERSION_PATCH(properties.runtimeVersion),
+	         instance->extension_enabled ? "enabled" : "not enabled",
+	         instance->config.shared_memory ? "on" : "off");
+
+	instance->active = instance->extension_enabled || instance->config.shared_memory;
+	if (!instance->active) {
+		EBL_INFO("neither the extension nor shared memory is asked for: the layer steps aside");
+		return;
+	}
+	ebl_actions_init(instance);
+}
+
+XrResult XRAPI_CALL ebl_xrDestroyInstance(XrInstance instance)
+{
+	ebl_instance *record = ebl_instance_find(instance);
+	if (!record) {
+		PFN_xrGetInstanceProcAddr fallback = ebl_instance_fallback_gipa();
+		PFN_xrDestroyInstance destroy = NULL;
+		if (!fallback || XR_FAILED(fallback(instance, "xrDestroyInstance", (PFN_xrVoidFunction *)&destroy)))
+			return XR_ERROR_HANDLE_INVALID;
+		return destroy(instance);
+	}
+	int cursor = 0;
+	ebl_session *session;
+	while ((session = ebl_session_of_instance(record, &cursor)))
+		ebl_session_release(session);
+	/* The runtime destroys the action set with the instance. */
+	PFN_xrDestroyInstance destroy = record->next.DestroyInstance;
+	ebl_instance_remove(record);
+	return destroy(instance);
+}

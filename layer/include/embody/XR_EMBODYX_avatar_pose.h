@@ -1,0 +1,179 @@
+/* XR_EMBODYX_avatar_pose: an upper-body avatar skeleton from the headset and two
+ * controllers, provided by the embody API layer (XR_APILAYER_NOVENDOR_embody).
+ *
+ * EXPERIMENTAL AND UNREGISTERED. No value below is registered with Khronos. The
+ * structure-type, object-type and result values are chosen far above every
+ * registered range (registered extension values are 1000000000 + 1000 * (n - 1) + k
+ * for extension number n < 10000; ours start at 1900000000, i.e. "extension
+ * 900001"), so they cannot collide with a registered extension. They may change
+ * before a registered version exists; check XR_EMBODYX_avatar_pose_SPEC_VERSION.
+ *
+ * Shaped like XR_FB_body_tracking: a tracker handle per session, joint locations
+ * with XrSpaceLocationFlags, isActive, a T-pose skeleton and a skeleton-changed
+ * counter. Functions are obtained through xrGetInstanceProcAddr once the
+ * extension is enabled at xrCreateInstance. Reference: docs/extension.md. */
+#ifndef XR_EMBODYX_AVATAR_POSE_H_
+#define XR_EMBODYX_AVATAR_POSE_H_ 1
+
+#include <openxr/openxr.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define XR_EMBODYX_avatar_pose 1
+#define XR_EMBODYX_avatar_pose_SPEC_VERSION 1
+#define XR_EMBODYX_AVATAR_POSE_EXTENSION_NAME "XR_EMBODYX_avatar_pose"
+
+XR_DEFINE_HANDLE(XrAvatarTrackerEMBODYX)
+
+/* Unregistered values (see above). */
+#define XR_TYPE_AVATAR_TRACKER_CREATE_INFO_EMBODYX ((XrStructureType)1900000001)
+#define XR_TYPE_AVATAR_JOINTS_LOCATE_INFO_EMBODYX ((XrStructureType)1900000002)
+#define XR_TYPE_AVATAR_JOINT_LOCATIONS_EMBODYX ((XrStructureType)1900000003)
+#define XR_TYPE_AVATAR_SKELETON_EMBODYX ((XrStructureType)1900000004)
+#define XR_TYPE_AVATAR_CALIBRATION_REQUEST_EMBODYX ((XrStructureType)1900000005)
+#define XR_TYPE_EVENT_DATA_AVATAR_CALIBRATION_CHANGED_EMBODYX ((XrStructureType)1900000006)
+#define XR_OBJECT_TYPE_AVATAR_TRACKER_EMBODYX ((XrObjectType)1900000001)
+
+/* Joints, parents before children. Names in docs/extension.md. */
+typedef enum XrAvatarJointEMBODYX {
+	XR_AVATAR_JOINT_ROOT_EMBODYX = 0, /* floor point under the hips, body yaw */
+	XR_AVATAR_JOINT_HIPS_EMBODYX = 1,
+	XR_AVATAR_JOINT_SPINE_EMBODYX = 2,
+	XR_AVATAR_JOINT_CHEST_EMBODYX = 3,
+	XR_AVATAR_JOINT_NECK_EMBODYX = 4,
+	XR_AVATAR_JOINT_HEAD_EMBODYX = 5,
+	XR_AVATAR_JOINT_LEFT_CLAVICLE_EMBODYX = 6,
+	XR_AVATAR_JOINT_LEFT_UPPER_ARM_EMBODYX = 7, /* shoulder */
+	XR_AVATAR_JOINT_LEFT_LOWER_ARM_EMBODYX = 8, /* elbow */
+	XR_AVATAR_JOINT_LEFT_HAND_EMBODYX = 9,      /* wrist */
+	XR_AVATAR_JOINT_RIGHT_CLAVICLE_EMBODYX = 10,
+	XR_AVATAR_JOINT_RIGHT_UPPER_ARM_EMBODYX = 11,
+	XR_AVATAR_JOINT_RIGHT_LOWER_ARM_EMBODYX = 12,
+	XR_AVATAR_JOINT_RIGHT_HAND_EMBODYX = 13,
+	XR_AVATAR_JOINT_COUNT_EMBODYX = 14,
+	XR_AVATAR_JOINT_MAX_ENUM_EMBODYX = 0x7FFFFFFF
+} XrAvatarJointEMBODYX;
+
+typedef enum XrAvatarCalibrationStateEMBODYX {
+	XR_AVATAR_CALIBRATION_STATE_IDLE_UNCALIBRATED_EMBODYX = 0,
+	XR_AVATAR_CALIBRATION_STATE_IDLE_CALIBRATED_EMBODYX = 1,
+	XR_AVATAR_CALIBRATION_STATE_PROMPTING_EMBODYX = 2, /* waiting for the T-pose */
+	XR_AVATAR_CALIBRATION_STATE_CAPTURING_EMBODYX = 3, /* averaging a stable T-pose */
+	XR_AVATAR_CALIBRATION_STATE_COMPLETE_EMBODYX = 4,
+	XR_AVATAR_CALIBRATION_STATE_CANCELLED_EMBODYX = 5,
+	XR_AVATAR_CALIBRATION_STATE_FAILED_EMBODYX = 6,
+	XR_AVATAR_CALIBRATION_STATE_MAX_ENUM_EMBODYX = 0x7FFFFFFF
+} XrAvatarCalibrationStateEMBODYX;
+
+typedef enum XrAvatarCalibrationReasonEMBODYX {
+	XR_AVATAR_CALIBRATION_REASON_NONE_EMBODYX = 0,
+	XR_AVATAR_CALIBRATION_REASON_USER_REQUEST_EMBODYX = 1,
+	XR_AVATAR_CALIBRATION_REASON_USER_CANCEL_EMBODYX = 2,
+	XR_AVATAR_CALIBRATION_REASON_RESET_EMBODYX = 3,
+	XR_AVATAR_CALIBRATION_REASON_OVERRIDE_EMBODYX = 4,
+	XR_AVATAR_CALIBRATION_REASON_TRACKING_LOST_EMBODYX = 5,
+	XR_AVATAR_CALIBRATION_REASON_NOT_LEVEL_EMBODYX = 6,
+	XR_AVATAR_CALIBRATION_REASON_NOT_BESIDE_HEAD_EMBODYX = 7,
+	XR_AVATAR_CALIBRATION_REASON_ARMS_BENT_EMBODYX = 8,
+	XR_AVATAR_CALIBRATION_REASON_SPAN_OUT_OF_RANGE_EMBODYX = 9,
+	XR_AVATAR_CALIBRATION_REASON_HEIGHT_OUT_OF_RANGE_EMBODYX = 10,
+	XR_AVATAR_CALIBRATION_REASON_RATIO_OUT_OF_RANGE_EMBODYX = 11,
+	XR_AVATAR_CALIBRATION_REASON_MAX_ENUM_EMBODYX = 0x7FFFFFFF
+} XrAvatarCalibrationReasonEMBODYX;
+
+typedef enum XrAvatarCalibrationCommandEMBODYX {
+	XR_AVATAR_CALIBRATION_COMMAND_START_EMBODYX = 0,   /* prompt for the T-pose */
+	XR_AVATAR_CALIBRATION_COMMAND_ADVANCE_EMBODYX = 1, /* as the advance button */
+	XR_AVATAR_CALIBRATION_COMMAND_CANCEL_EMBODYX = 2,
+	XR_AVATAR_CALIBRATION_COMMAND_RESET_EMBODYX = 3,   /* back to the default body */
+	XR_AVATAR_CALIBRATION_COMMAND_OVERRIDE_BODY_EMBODYX = 4, /* use height/armSpan */
+	XR_AVATAR_CALIBRATION_COMMAND_MAX_ENUM_EMBODYX = 0x7FFFFFFF
+} XrAvatarCalibrationCommandEMBODYX;
+
+typedef struct XrAvatarTrackerCreateInfoEMBODYX {
+	XrStructureType type;
+	const void *XR_MAY_ALIAS next;
+} XrAvatarTrackerCreateInfoEMBODYX;
+
+typedef struct XrAvatarJointsLocateInfoEMBODYX {
+	XrStructureType type;
+	const void *XR_MAY_ALIAS next;
+	XrSpace baseSpace;
+	XrTime time;
+} XrAvatarJointsLocateInfoEMBODYX;
+
+/* As XrBodyJointLocationFB. */
+typedef struct XrAvatarJointLocationEMBODYX {
+	XrSpaceLocationFlags locationFlags;
+	XrPosef pose;
+} XrAvatarJointLocationEMBODYX;
+
+typedef struct XrAvatarJointLocationsEMBODYX {
+	XrStructureType type;
+	void *XR_MAY_ALIAS next;
+	XrBool32 isActive;
+	uint32_t jointCount; /* must be XR_AVATAR_JOINT_COUNT_EMBODYX */
+	XrAvatarJointLocationEMBODYX *jointLocations;
+	uint32_t skeletonChangedCount;
+	XrTime time;
+	XrAvatarCalibrationStateEMBODYX calibrationState;
+	float height;  /* stature in force, metres */
+	float armSpan; /* fingertip to fingertip, metres */
+} XrAvatarJointLocationsEMBODYX;
+
+/* As XrBodySkeletonJointFB: pose is the T-pose in the root joint's space. */
+typedef struct XrAvatarSkeletonJointEMBODYX {
+	int32_t joint;
+	int32_t parentJoint; /* -1 for the root */
+	XrPosef pose;
+} XrAvatarSkeletonJointEMBODYX;
+
+typedef struct XrAvatarSkeletonEMBODYX {
+	XrStructureType type;
+	void *XR_MAY_ALIAS next;
+	uint32_t jointCount; /* must be XR_AVATAR_JOINT_COUNT_EMBODYX */
+	XrAvatarSkeletonJointEMBODYX *joints;
+	uint32_t skeletonChangedCount;
+} XrAvatarSkeletonEMBODYX;
+
+typedef struct XrAvatarCalibrationRequestEMBODYX {
+	XrStructureType type;
+	const void *XR_MAY_ALIAS next;
+	XrAvatarCalibrationCommandEMBODYX command;
+	float height;  /* OVERRIDE_BODY: metres, 0 keeps the current value */
+	float armSpan; /* OVERRIDE_BODY: metres, 0 keeps the current value */
+} XrAvatarCalibrationRequestEMBODYX;
+
+/* Delivered through xrPollEvent on every calibration state change. */
+typedef struct XrEventDataAvatarCalibrationChangedEMBODYX {
+	XrStructureType type;
+	const void *XR_MAY_ALIAS next;
+	XrAvatarTrackerEMBODYX tracker;
+	XrAvatarCalibrationStateEMBODYX state;
+	XrAvatarCalibrationStateEMBODYX previousState;
+	XrAvatarCalibrationReasonEMBODYX reason;
+	float height;
+	float armSpan;
+	XrBool32 seated; /* height was derived from the arm span */
+	uint32_t skeletonChangedCount;
+} XrEventDataAvatarCalibrationChangedEMBODYX;
+
+typedef XrResult(XRAPI_PTR *PFN_xrCreateAvatarTrackerEMBODYX)(
+	XrSession session, const XrAvatarTrackerCreateInfoEMBODYX *createInfo,
+	XrAvatarTrackerEMBODYX *tracker);
+typedef XrResult(XRAPI_PTR *PFN_xrDestroyAvatarTrackerEMBODYX)(XrAvatarTrackerEMBODYX tracker);
+typedef XrResult(XRAPI_PTR *PFN_xrLocateAvatarJointsEMBODYX)(
+	XrAvatarTrackerEMBODYX tracker, const XrAvatarJointsLocateInfoEMBODYX *locateInfo,
+	XrAvatarJointLocationsEMBODYX *locations);
+typedef XrResult(XRAPI_PTR *PFN_xrGetAvatarSkeletonEMBODYX)(XrAvatarTrackerEMBODYX tracker,
+                                                           XrAvatarSkeletonEMBODYX *skeleton);
+typedef XrResult(XRAPI_PTR *PFN_xrRequestAvatarCalibrationEMBODYX)(
+	XrAvatarTrackerEMBODYX tracker, const XrAvatarCalibrationRequestEMBODYX *request);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

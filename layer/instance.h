@@ -1,0 +1,57 @@
+/* What the layer keeps per XrInstance, and the process-wide instance table.
+ * Lookups are lock-free (the per-frame path); adding and removing take a mutex. */
+#ifndef EBL_INSTANCE_H
+#define EBL_INSTANCE_H
+
+#include <stdbool.h>
+
+#include <openxr/openxr.h>
+
+#include "config.h"
+#include "dispatch.h"
+
+#define EBL_MAX_INSTANCES 8
+#define EBL_MAX_PROFILES 24
+#define EBL_PROFILE_BINDINGS 4 /* left grip, right grip, advance, cancel */
+
+/* Our bindings for one interaction profile, as XrPaths. */
+typedef struct ebl_profile_bindings {
+	XrPath profile;
+	uint32_t count;
+	XrActionSuggestedBinding bindings[EBL_PROFILE_BINDINGS];
+	bool app_suggested;
+} ebl_profile_bindings;
+
+typedef struct ebl_instance {
+	XrInstance handle;
+	ebl_dispatch next;
+	bool extension_enabled;
+	/* false: the layer steps aside (nothing asked for, or it could not start). */
+	bool active;
+	ebl_config config;
+
+	bool actions_ok;
+	XrActionSet action_set;
+	XrAction grip_action;
+	XrAction advance_action;
+	XrAction cancel_action;
+	XrPath hand_paths[2];
+	bool app_suggested;
+	uint32_t profile_count;
+	ebl_profile_bindings profiles[EBL_MAX_PROFILES];
+} ebl_instance;
+
+/* Calloc'd record registered under `handle`; NULL when the table is full or memory short. */
+ebl_instance *ebl_instance_add(XrInstance handle);
+ebl_instance *ebl_instance_find(XrInstance handle);
+/* Any registered instance: routes calls on handles the layer has no record of
+ * (its record could not be made) down as they would go without the layer. */
+ebl_instance *ebl_instance_any(void);
+/* Unregisters and frees. */
+void ebl_instance_remove(ebl_instance *instance);
+
+/* The first next-layer xrGetInstanceProcAddr seen, for calls on unknown instances. */
+void ebl_instance_set_fallback_gipa(PFN_xrGetInstanceProcAddr gipa);
+PFN_xrGetInstanceProcAddr ebl_instance_fallback_gipa(void);
+
+#endif

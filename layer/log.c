@@ -1,0 +1,84 @@
+#include "log.h"
+
+#include <pthread.h>
+#include <stdarg.h>
+#include <stdatomic.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static pthread_once_t log_once = PTHREAD_ONCE_INIT;
+static pthread_mutex_t log_mutex = PTHREAD_MUTEX_INITIALIZER;
+static atomic_int log_level = EBL_LOG_WARN;
+static bool level_from_env;
+static FILE *log_file;
+
+static const char *const level_names[] = {"error", "warn", "info", "debug"};
+
+bool ebl_log_level_parse(const char *text, ebl_log_level *out_level)
+{
+	for (int i = 0; i <= EBL_LOG_DEBUG; i++) {
+		if (strcmp(text, level_names[i]) == 0) {
+			*out_level = (ebl_log_level)i;
+			return true;
+		}
+	}
+	return false;
+}
+
+static void log_init_once(void)
+{
+	const char *env = getenv("EMBODY_LOG");
+	ebl_log_level level;
+	if (env && *env) {
+		if (ebl_log_level_parse(env, &level)) {
+			atomic_store(&log_level, (int)level);
+			level_from_env = true;
+		} else {
+			fprintf(stderr, "embody: EMBODY_LOG=%s is not one of error, warn, info, debug; using warn\n",
+			        env);
+		}
+	}
+	const char *path = getenv("EMBODY_LOG_FILE");
+	if (path && *path) {
+		log_file = fopen(path, "ae");
+		if (!log_file)
+			fprintf(stderr, "embody: cannot open EMBODY_LOG_FILE=%s; logging to stderr only\n", path);
+	}
+}
+
+void ebl_log_init(void)
+{
+	pthread_once(&log_once, log_init_once);
+}
+
+void ebl_log_set_default_level(ebl_log_level level)
+{
+	ebl_log_init();
+	if (!level_from_env)
+		atomic_store(&log_level, (int)level);
+}
+
+bool ebl_log_enabled(ebl_log_level level)
+{
+	return (int)level <= atomic_load_explicit(&log_level, memory_order_relaxed);
+}
+
+void ebl_log(ebl_log_level level, const char *format, ...)
+{
+	ebl_log_init();
+	if (!ebl_log_enabled(level))
+		return;
+	char line[1024];
+	va_list args;
+	va_start(args, format);
+	vsnprintf(line, sizeof(line), format, args);
+	va_end(args);
+	pthread_mutex_lock(&log_mutex);
+	fprintf(stderr, "embody %s: %s\n", level_names[level], line);
+	if (log_file) {
+		fprintf(log_file, "embody %s: %s\n", level_names[level], line);
+		fflush(log_file);
+	}
+	pthread_mutex_unlock(&log_mutex);
+}
