@@ -23,6 +23,10 @@ foreach t : ['calibration_fit', 'calibration_machine']
       dependencies: [solver_dep, cmocka_dep]),
     suite: 'calibration')
 endforeach
+test('calibration_profile',
+  executable('test_calibration_profile', 'calibration/test_profile.c',
+    dependencies: [embody_config_dep, cmocka_dep]),
+  suite: 'calibration')
 
 # --- arm solvers [ik area]
 
@@ -41,4 +45,9 @@ test('shm_writer', executable('test_shm_writer', 'shm/test_shm_writer.c',
   suite: 'shm')
 test('shm_stress', executable('test_shm_stress', 'shm/test_shm_stress.c',
     dependencies: [embody_shm_reader_dep]),
+  suite: 'shm', timeout: 120)
+test('shm_fuzz_reader', executable('fuzz_shm_reader',
+    'shm/fuzz_shm_reader.c', 'shm/fuzz_main.c',
+    dependencies: [embody_shm_reader_dep]),
+  args: ['-n', '20000'],
   suite: 'shm', timeout: 120)
