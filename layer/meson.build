@@ -2,7 +2,19 @@
 
 # --- config and profile (cJSON, no OpenXR): shared by the layer, tools and tests
 layer_config_sources = files(
+  'profile.c',
+  'profile_store.c',
+  'config.c',
+  'log.c',
 )
+layer_config_inc = include_directories('.')
+embody_config_lib = static_library('embody_config', layer_config_sources,
+  include_directories: layer_config_inc,
+  dependencies: [solver_dep, cjson_dep],
+  pic: true)
+embody_config_dep = declare_dependency(link_with: embody_config_lib,
+  include_directories: layer_config_inc,
+  dependencies: [solver_dep, cjson_dep])
 
 # --- shared-memory block writer (no OpenXR) [shm area]
 layer_shm_sources = files(

@@ -1,0 +1,269 @@
+/* Where the profile lives, and reading and atomically replacing it. */
+#include "profile.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <pwd.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+#define PROFILE_RELATIVE "embody/profile.json"
+
+static ebl_profile_result fail(ebl_profile_result result, char *err, size_t errlen,
+                               const char *format, ...)
+{
+	if (err && errlen > 0) {
+		va_list args;
+		va_start(args, format);
+		vsnprintf(err, errlen, format, args);
+		va_end(args);
+	}
+	return result;
+}
+
+static bool join(char *out, size_t len, const char *a, const char *b)
+{
+	int n = snprintf(out, len, "%s/%s", a, b);
+	if (n < 0 || (size_t)n >= len) {
+		if (len > 0)
+			out[0] = '\0';
+		return false;
+	}
+	return true;
+}
+
+bool ebl_profile_default_path(char *out, size_t len)
+{
+	if (!out || len == 0)
+		return false;
+	out[0] = '\0';
+	/* The XDG spec says to ignore a relative XDG_STATE_HOME. */
+	const char *state = getenv("XDG_STATE_HOME");
+	if (state && state[0] == '/')
+		return join(out, len, state, PROFILE_RELATIVE);
+	const char *home = getenv("HOME");
+	if (!home || home[0] != '/') {
+		struct passwd *pw = getpwuid(getuid());
+		home = pw ? pw->pw_dir : NULL;
+	}
+	if (!home || home[0] != '/')
+		return false;
+	return join(out, len, home, ".local/state/" PROFILE_RELATIVE);
+}
+
+ebl_profile_result ebl_profile_load(const char *path, ebl_profile *out, char *err, size_t errlen)
+{
+	ebl_profile_init(out);
+	if (!path || !path[0])
+		return fail(EBL_PROFILE_IO_ERROR, err, errlen,
+		            "no profile path (neither XDG_STATE_HOME nor HOME is set): using the "
+		            "default body");
+	int fd = open(path, O_RDONLY | O_CLOEXEC | O_NOCTTY | O_NONBLOCK);
+	if (fd < 0) {
+		if (errno == ENOENT)
+			return fail(EBL_PROFILE_MISSING, err, errlen,
+			            "no profile at %s yet: using the default body", path);
+		return fail(EBL_PROFILE_IO_ERROR, err, errlen,
+		            "cannot open profile %s (%s): using the default body", path,
+		            strerror(errno));
+	}
+	struct stat st;
+	if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+		close(fd);
+		return fail(EBL_PROFILE_IO_ERROR, err, errlen,
+		            "profile %s is not a regular file: using the default body", path);
+	}
+	char *text = malloc(EBL_PROFILE_MAX_BYTES + 1);
+	if (!text) {
+		close(fd);
+		return fail(EBL_PROFILE_IO_ERROR, err, errlen, "out of memory reading %s", path);
+	}
+	size_t length = 0;
+	int read_errno = 0;
+	while (length <= EBL_PROFILE_MAX_BYTES) {
+		ssize_t n = read(fd, text + length, EBL_PROFILE_MAX_BYTES + 1 - length);
+		if (n < 0 && errno == EINTR)
+			continue;
+		if (n < 0)
+			read_errno = errno;
+		if (n <= 0)
+			break;
+		length += (size_t)n;
+	}
+	close(fd);
+	if (read_errno) {
+		free(text);
+		return fail(EBL_PROFILE_IO_ERROR, err, errlen,
+		            "cannot read profile %s (%s): using the default body", path,
+		            strerror(read_errno));
+	}
+
+	char why[256];
+	ebl_profile_result result = ebl_profile_parse(text, length, out, why, sizeof(why));
+	free(text);
+	if (result == EBL_PROFILE_INVALID)
+		return fail(result, err, errlen, "profile %s is unusable: %s; using the default body",
+		            path, why);
+	if (result == EBL_PROFILE_NEWER)
+		return fail(result, err, errlen,
+		            "profile %s: %s; using the default body and leaving the file as it is",
+		            path, why);
+	if (err && errlen > 0)
+		err[0] = '\0';
+	return result;
+}
+
+/* mkdir -p for the folders above `path`, new ones with mode 0700. */
+static int make_parents(const char *path)
+{
+	char dir[4096];
+	int n = snprintf(dir, sizeof(dir), "%s", path);
+	if (n < 0 || (size_t)n >= sizeof(dir))
+		return ENAMETOOLONG;
+	char *slash = strrchr(dir, '/');
+	if (!slash || slash == dir)
+		return 0;
+	*slash = '\0';
+	for (char *p = dir + 1; *p; p++) {
+		if (*p != '/')
+			continue;
+		*p = '\0';
+		if (mkdir(dir, 0700) != 0 && errno != EEXIST)
+			return errno;
+		*p = '/';
+	}
+	if (mkdir(dir, 0700) != 0 && errno != EEXIST)
+		return errno;
+	struct stat st;
+	if (stat(dir, &st) != 0)
+		return errno;
+	return S_ISDIR(st.st_mode) ? 0 : ENOTDIR;
+}
+
+static int write_all(int fd, const char *data, size_t length)
+{
+	while (length > 0) {
+		ssize_t n = write(fd, data, length);
+		if (n < 0 && errno == EINTR)
+			continue;
+		if (n < 0)
+			return errno;
+		data += n;
+		length -= (size_t)n;
+	}
+	return 0;
+}
+
+static void sync_folder_of(const char *path)
+{
+	char dir[4096];
+	int n = snprintf(dir, sizeof(dir), "%s", path);
+	if (n < 0 || (size_t)n >= sizeof(dir))
+		return;
+	char *slash = strrchr(dir, '/');
+	if (!slash)
+		snprintf(dir, sizeof(dir), ".");
+	else if (slash == dir)
+		dir[1] = '\0';
+	else
+		*slash = '\0';
+	int fd = open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+	if (fd >= 0) {
+		fsync(fd);
+		close(fd);
+	}
+}
+
+ebl_profile_result ebl_profile_save(const char *path, const ebl_profile *profile, char *err,
+                                    size_t errlen)
+{
+	if (err && errlen > 0)
+		err[0] = '\0';
+	if (!path || !path[0])
+		return fail(EBL_PROFILE_IO_ERROR, err, errlen, "no profile path: the body is not saved");
+
+	ebl_profile stamped = *profile;
+	if (stamped.saved_unix == 0)
+		stamped.saved_unix = (int64_t)time(NULL);
+	char *text = ebl_profile_format(&stamped);
+	if (!text)
+		return fail(EBL_PROFILE_INVALID, err, errlen,
+		            "refusing to save an implausible body (height %g m, arm span %g m) to %s",
+		            (double)profile->body.height, (double)profile->body.arm_span, path);
+
+	ebl_profile existing;
+	char why[512];
+	ebl_profile_result old = ebl_profile_load(path, &existing, why, sizeof(why));
+	if (old == EBL_PROFILE_NEWER) {
+		free(text);
+		return fail(EBL_PROFILE_NEWER, err, errlen,
+		            "not saving: %s was written by a newer embody and is kept", path);
+	}
+	if (old == EBL_PROFILE_IO_ERROR) {
+		free(text);
+		return fail(EBL_PROFILE_IO_ERROR, err, errlen,
+		            "not saving over a profile that cannot be read: %s", why);
+	}
+
+	int error = make_parents(path);
+	if (error) {
+		free(text);
+		return fail(EBL_PROFILE_IO_ERROR, err, errlen,
+		            "cannot create the folder for %s (%s): the body is not saved", path,
+		            strerror(error));
+	}
+
+	char temp[4096];
+	int n = snprintf(temp, sizeof(temp), "%s.XXXXXX", path);
+	if (n < 0 || (size_t)n >= sizeof(temp)) {
+		free(text);
+		return fail(EBL_PROFILE_IO_ERROR, err, errlen, "profile path too long: %s", path);
+	}
+	int fd = mkstemp(temp);
+	if (fd < 0) {
+		error = errno;
+		free(text);
+		return fail(EBL_PROFILE_IO_ERROR, err, errlen,
+		            "cannot create a temporary file next to %s (%s): the body is not saved",
+		            path, strerror(error));
+	}
+	fchmod(fd, 0600);
+	error = write_all(fd, text, strlen(text));
+	if (!error)
+		error = write_all(fd, "\n", 1);
+	free(text);
+	if (!error && fsync(fd) != 0)
+		error = errno;
+	if (close(fd) != 0 && !error)
+		error = errno;
+	if (error) {
+		unlink(temp);
+		return fail(EBL_PROFILE_IO_ERROR, err, errlen,
+		            "cannot write %s (%s): the previous profile is unchanged", temp,
+		            strerror(error));
+	}
+
+	if (old == EBL_PROFILE_INVALID) {
+		char kept[4096];
+		n = snprintf(kept, sizeof(kept), "%s.bad", path);
+		if (n > 0 && (size_t)n < sizeof(kept))
+			rename(path, kept);
+	}
+	if (rename(temp, path) != 0) {
+		error = errno;
+		unlink(temp);
+		return fail(EBL_PROFILE_IO_ERROR, err, errlen,
+		            "cannot replace %s (%s): the previous profile is unchanged", path,
+		            strerror(error));
+	}
+	sync_folder_of(path);
+	if (old == EBL_PROFILE_INVALID)
+		fail(EBL_PROFILE_OK, err, errlen, "replaced the unusable profile %s (kept as %s.bad)",
+		     path, path);
+	return EBL_PROFILE_OK;
+}
