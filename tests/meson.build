@@ -15,6 +15,14 @@ test('forward', executable('test_forward', 'forward/test_forward.c',
     dependencies: [solver_dep, cmocka_dep]),
   suite: 'forward')
 
+# monado-feed against a fake remote hub (no Monado needed) [forward area]
+test('monado_feed', executable('test_monado_feed',
+    'monado/test_monado_feed.c', '../tools/monado-feed/loopback.c',
+    include_directories: include_directories('../tools/monado-feed'),
+    dependencies: [embody_trace_dep, cmocka_dep]),
+  args: [monado_feed_exe],
+  suite: 'monado-feed')
+
 # --- calibration and profile [calibration area]
 calibration_synth = files('calibration/tpose_synth.c')
 foreach t : ['calibration_fit', 'calibration_machine']

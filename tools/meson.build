@@ -43,3 +43,11 @@ embody_shm_reader_dep = declare_dependency(link_with: embody_shm_reader_lib,
 executable('embody-dump', 'embody-dump.c',
   dependencies: [embody_shm_reader_dep],
   install: true)
+
+# --- monado-feed [forward area]
+monado_feed_exe = executable('monado-feed',
+  files('monado-feed/monado_feed.c', 'monado-feed/remote_packet.c',
+        'monado-feed/remote_stream.c', 'monado-feed/loopback.c'),
+  include_directories: include_directories('monado-feed'),
+  dependencies: [embody_trace_dep],
+  install: true)
