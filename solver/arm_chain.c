@@ -122,7 +122,7 @@ void eb_arm_pole_direction(const eb_arm_goal *goal, vec3 u, vec3 hinge_hint, vec
 
 void eb_arm_chain_swivel_to_pole(const eb_arm_goal *goal, eb_arm_chain *chain)
 {
-	vec3 elbow, wrist, axis, e, p, cross;
+	vec3 elbow, wrist, axis, e, p, cross, hinge, bone, n, want;
 	versor turn, turned;
 	float len, angle;
 
@@ -134,10 +134,22 @@ void eb_arm_chain_swivel_to_pole(const eb_arm_goal *goal, eb_arm_chain *chain)
 	glm_vec3_scale(axis, 1.0f / len, axis);
 	glm_vec3_sub(elbow, (float *)goal->shoulder, e);
 	glm_vec3_sub((float *)goal->pole, (float *)goal->shoulder, p);
-	if (!perpendicular_part(e, axis, 1e-5f, e) || !perpendicular_part(p, axis, 1e-4f, p))
-		return;
-	glm_vec3_cross(e, p, cross);
-	angle = atan2f(glm_vec3_dot(cross, axis), glm_vec3_dot(e, p));
+	if (perpendicular_part(e, axis, 1e-4f * goal->upper_length, e)) {
+		if (!perpendicular_part(p, axis, 1e-4f, p))
+			return;
+		glm_vec3_cross(e, p, cross);
+		angle = atan2f(glm_vec3_dot(cross, axis), glm_vec3_dot(e, p));
+	} else {
+		/* straight arm: turn it about itself so that it will bend toward the pole */
+		glm_vec3_scale(e, 1.0f / goal->upper_length, bone);
+		glm_vec3_normalize(bone);
+		eb_arm_chain_hinge(goal->side, chain, hinge);
+		eb_arm_pole_direction(goal, bone, hinge, n);
+		glm_vec3_cross(n, bone, want);
+		glm_vec3_cross(hinge, want, cross);
+		glm_vec3_copy(bone, axis);
+		angle = atan2f(glm_vec3_dot(cross, axis), glm_vec3_dot(hinge, want));
+	}
 	glm_quatv(turn, angle, axis);
 	glm_quat_mul(turn, chain->upper, turned);
 	glm_quat_normalize_to(turned, chain->upper);

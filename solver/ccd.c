@@ -11,9 +11,19 @@
 #include "arm_solver_kinds.h"
 #include "joint_limits.h"
 
-/* A straight elbow cannot start bending under CCD (the hinge sees the goal
- * straight ahead): a goal inside the reach gets this much flexion to start. */
-#define EB_CCD_UNSTICK_ELBOW 0.1f
+/* Below this flexion a CCD elbow is stuck: with the goal on the arm's line
+ * the hinge sees no turn to make. */
+#define EB_CCD_STUCK_ELBOW 0.01f
+
+/* The flexion that would put the wrist at the goal's distance. */
+static float flexion_for_reach(const eb_arm_goal *goal)
+{
+	float l1 = goal->upper_length, l2 = goal->lower_length;
+	float dist = glm_vec3_distance((float *)goal->wrist, (float *)goal->shoulder);
+	float c = (dist * dist - l1 * l1 - l2 * l2) / (2.0f * l1 * l2);
+
+	return acosf(glm_clamp(c, -1.0f, 1.0f));
+}
 
 static float distance_to_goal(const eb_arm_goal *goal, const eb_arm_chain *chain)
 {
@@ -43,17 +53,20 @@ static void rotate_elbow(const eb_arm_goal *goal, const eb_joint_limits *limits,
 
 static void rotate_shoulder(const eb_arm_goal *goal, eb_arm_chain *chain)
 {
-	vec3 elbow, wrist, to_wrist, to_goal;
+	vec3 elbow, wrist, to_wrist, to_goal, axis;
 	versor turn, turned;
+	float sine;
 
 	eb_arm_chain_positions(goal, chain, elbow, wrist);
 	glm_vec3_sub(wrist, (float *)goal->shoulder, to_wrist);
 	glm_vec3_sub((float *)goal->wrist, (float *)goal->shoulder, to_goal);
-	if (glm_vec3_norm2(to_goal) < 1e-12f || glm_vec3_norm2(to_wrist) < 1e-12f)
+	glm_vec3_cross(to_wrist, to_goal, axis);
+	sine = glm_vec3_norm(axis);
+	/* not glm_quat_from_vecs: it rounds turns below ~0.5 mrad to none */
+	if (!(sine > 1e-12f))
 		return;
-	glm_vec3_normalize(to_wrist);
-	glm_vec3_normalize(to_goal);
-	glm_quat_from_vecs(to_wrist, to_goal, turn);
+	glm_vec3_scale(axis, 1.0f / sine, axis);
+	glm_quatv(turn, atan2f(sine, glm_vec3_dot(to_wrist, to_goal)), axis);
 	glm_quat_mul(turn, chain->upper, turned);
 	glm_quat_normalize_to(turned, chain->upper);
 }
@@ -62,7 +75,7 @@ int eb_ccd_solve(const eb_arm_goal *goal, const eb_arm_params *params, const eb_
                  float dt, eb_arm_chain *out_chain)
 {
 	const eb_joint_limits *limits = eb_joint_limits_default();
-	float reach = glm_vec3_distance((float *)goal->wrist, (float *)goal->shoulder);
+	float unstick = eb_limit_elbow(limits, flexion_for_reach(goal));
 	eb_arm_chain chain;
 	int iterations = 0;
 
@@ -70,14 +83,18 @@ int eb_ccd_solve(const eb_arm_goal *goal, const eb_arm_params *params, const eb_
 		chain = *warm;
 	else
 		eb_arm_chain_to_stage(goal, &(eb_arm_chain){GLM_QUAT_IDENTITY_INIT, 0.0f}, &chain);
-	if (chain.elbow < EB_CCD_UNSTICK_ELBOW && reach < goal->upper_length + goal->lower_length)
-		chain.elbow = EB_CCD_UNSTICK_ELBOW;
 
 	while (iterations < params->max_iterations) {
 		if (distance_to_goal(goal, &chain) <= params->tolerance)
 			break;
 		iterations++;
-		rotate_elbow(goal, limits, &chain);
+		if (chain.elbow < EB_CCD_STUCK_ELBOW && unstick > EB_CCD_STUCK_ELBOW) {
+			/* restart from a bend that fits the goal's distance, toward the pole */
+			eb_arm_chain_swivel_to_pole(goal, &chain);
+			chain.elbow = unstick;
+		} else {
+			rotate_elbow(goal, limits, &chain);
+		}
 		rotate_shoulder(goal, &chain);
 		eb_arm_chain_swivel_to_pole(goal, &chain);
 		eb_limit_shoulder(limits, goal->side, (float *)goal->torso, chain.upper);

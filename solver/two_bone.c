@@ -13,7 +13,7 @@ int eb_two_bone_solve(const eb_arm_goal *goal, const eb_arm_chain *warm, eb_arm_
 	float l1 = goal->upper_length, l2 = goal->lower_length;
 	float reach_max = l1 + l2;
 	float reach_min = sqrtf(fmaxf(l1 * l1 + l2 * l2 + 2.0f * l1 * l2 * cosf(limits->elbow_max), 0.0f));
-	float dist, cos_elbow, cos_shoulder, sin_shoulder, elbow;
+	float dist, area4, cos_elbow, cos_shoulder, sin_shoulder, shoulder, elbow;
 	eb_arm_chain start;
 	vec3 u, n, hint, bone, hinge;
 
@@ -36,10 +36,16 @@ int eb_two_bone_solve(const eb_arm_goal *goal, const eb_arm_chain *warm, eb_arm_
 	}
 	dist = glm_clamp(dist, reach_min, reach_max);
 
+	/* sines from the triangle's area (Heron) keep the angles exact near full
+	 * extension, where acos of a cosine near 1 loses half its digits */
+	area4 = sqrtf(fmaxf((l1 + l2 + dist) * (l2 + dist - l1) * (l1 + dist - l2) * (l1 + l2 - dist), 0.0f));
 	cos_elbow = (dist * dist - l1 * l1 - l2 * l2) / (2.0f * l1 * l2);
-	elbow = eb_limit_elbow(limits, acosf(glm_clamp(cos_elbow, -1.0f, 1.0f)));
-	cos_shoulder = glm_clamp((l1 * l1 + dist * dist - l2 * l2) / (2.0f * l1 * dist), -1.0f, 1.0f);
-	sin_shoulder = sqrtf(fmaxf(1.0f - cos_shoulder * cos_shoulder, 0.0f));
+	elbow = eb_limit_elbow(limits, atan2f(area4 / (2.0f * l1 * l2), cos_elbow));
+	cos_shoulder = (l1 * l1 + dist * dist - l2 * l2) / (2.0f * l1 * dist);
+	sin_shoulder = area4 / (2.0f * l1 * dist);
+	shoulder = atan2f(sin_shoulder, cos_shoulder);
+	cos_shoulder = cosf(shoulder);
+	sin_shoulder = sinf(shoulder);
 
 	eb_arm_pole_direction(goal, u, hint, n);
 	glm_vec3_scale(u, cos_shoulder, bone);

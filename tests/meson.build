@@ -3,11 +3,11 @@
 assert(cmocka_dep.found(), 'the tests need libcmocka-dev (tests/run installs it)')
 
 # --- solver [solver area]
-foreach t : ['skeleton']
+foreach t : ['skeleton', 'avatar']
   test('solver_' + t,
     executable('test_solver_' + t, 'solver/test_' + t + '.c',
-      dependencies: [solver_dep, cmocka_dep]),
-    suite: 'solver')
+      dependencies: [solver_dep, embody_motion_dep, cmocka_dep]),
+    suite: 'solver', timeout: 120)
 endforeach
 
 # --- forward estimators [forward area]
@@ -35,8 +35,20 @@ test('calibration_profile',
   executable('test_calibration_profile', 'calibration/test_profile.c',
     dependencies: [embody_config_dep, cmocka_dep]),
   suite: 'calibration')
+test('calibration_fuzz_profile',
+  executable('fuzz_profile', 'calibration/fuzz_profile.c', 'calibration/fuzz_driver.c',
+    dependencies: [embody_config_dep]),
+  args: ['-n', '30000', meson.current_source_dir() / 'calibration/profile_corpus'],
+  suite: 'calibration', timeout: 120)
 
 # --- arm solvers [ik area]
+ik_helpers = files('ik/ik_helpers.c')
+foreach t : ['two_bone']
+  test('ik_' + t,
+    executable('test_ik_' + t, 'ik/test_' + t + '.c', ik_helpers,
+      dependencies: [solver_dep, cmocka_dep]),
+    suite: 'ik')
+endforeach
 
 # --- trace, replay runtime, client [replay area]
 
