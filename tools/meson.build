@@ -17,6 +17,18 @@ embody_trace_dep = declare_dependency(link_with: embody_trace_lib,
 # --- embody-client [replay area]
 
 # --- bvh2trace [bvh area]
+embody_bvh_inc = include_directories('bvh')
+embody_bvh_lib = static_library('embody_bvh',
+  files('bvh/bvh_parse.c', 'bvh/bvh_fk.c', 'bvh/bvh_naming.c', 'bvh/bvh_units.c',
+        'bvh/bvh_to_trace.c'),
+  include_directories: embody_bvh_inc,
+  dependencies: [embody_trace_dep, solver_dep, cjson_dep, cglm_dep, m_dep],
+  pic: true)
+embody_bvh_dep = declare_dependency(link_with: embody_bvh_lib,
+  include_directories: embody_bvh_inc,
+  dependencies: [embody_trace_dep, solver_dep, cjson_dep, cglm_dep, m_dep])
+bvh2trace_exe = executable('bvh2trace', 'bvh2trace.c',
+  dependencies: [embody_bvh_dep])
 
 # --- embody-demo, embody-bench [solver area]
 embody_motion_lib = static_library('embody_motion',
