@@ -60,6 +60,8 @@ static bool parse_utc(const char *text, int64_t *out_unix)
 		if (digit_expected && !isdigit((unsigned char)text[i]))
 			return false;
 	}
+	if (tm.tm_year < 1970)
+		return false;
 	struct tm want = tm;
 	tm.tm_year -= 1900;
 	tm.tm_mon -= 1;

@@ -243,6 +243,12 @@ static void wrong_types_are_refused(void **state)
 	expect_invalid("{\"format_version\": 1, \"height\": 1.75, \"arm_span\": 1.75, "
 	               "\"saved\": \"2026-02-31T00:00:00Z\"}",
 	               "saved");
+	expect_invalid("{\"format_version\": 1, \"height\": 1.75, \"arm_span\": 1.75, "
+	               "\"saved\": \"0000-01-01T00:00:00Z\"}",
+	               "saved");
+	expect_invalid("{\"format_version\": 1, \"height\": 1.75, \"arm_span\": 1.75, "
+	               "\"saved\": \"2026-12-13 08:00:00\"}",
+	               "saved");
 	expect_invalid("{\"format_version\": 1, \"height\": 1.75, \"arm_span\": 1.75} {}",
 	               "after the JSON");
 	expect_invalid("", "empty");

@@ -1,0 +1,68 @@
+/* libFuzzer-style target for the profile parser. Beyond "no crash, no leak":
+ * whatever it accepts is a plausible body, and formatting and re-parsing it
+ * gives the same profile back. */
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "calibration.h"
+#include "profile.h"
+#include "proportions.h"
+
+static void check(bool ok, const char *what)
+{
+	if (!ok) {
+		fprintf(stderr, "fuzz_profile: %s\n", what);
+		abort();
+	}
+}
+
+static bool plausible(float metres)
+{
+	return isfinite(metres) && metres >= EB_BODY_PLAUSIBLE_MIN && metres <= EB_BODY_PLAUSIBLE_MAX;
+}
+
+static long counts[EBL_PROFILE_IO_ERROR + 1];
+
+static void report(void)
+{
+	fprintf(stderr, "fuzz_profile: %ld accepted, %ld newer, %ld refused\n",
+	        counts[EBL_PROFILE_OK], counts[EBL_PROFILE_NEWER], counts[EBL_PROFILE_INVALID]);
+}
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+	static bool registered;
+	if (!registered)
+		registered = atexit(report) == 0;
+	ebl_profile p;
+	char err[256];
+	memset(err, 'x', sizeof(err));
+	ebl_profile_result result = ebl_profile_parse((const char *)data, size, &p, err, sizeof(err));
+	check(memchr(err, '\0', sizeof(err)) != NULL, "error message not terminated");
+	if ((int)result >= 0 && result <= EBL_PROFILE_IO_ERROR)
+		counts[result]++;
+	if (result != EBL_PROFILE_OK) {
+		check(result == EBL_PROFILE_INVALID || result == EBL_PROFILE_NEWER, "unexpected result");
+		check(err[0] != '\0', "rejection without a reason");
+		eb_body d = eb_body_default();
+		check(p.body.height == d.height && p.body.arm_span == d.arm_span && !p.seated,
+		      "rejection without the default body");
+		return 0;
+	}
+	check(plausible(p.body.height) && plausible(p.body.arm_span), "accepted an absurd body");
+
+	char *text = ebl_profile_format(&p);
+	check(text != NULL, "cannot format an accepted profile");
+	ebl_profile again;
+	result = ebl_profile_parse(text, strlen(text), &again, err, sizeof(err));
+	free(text);
+	check(result == EBL_PROFILE_OK, "cannot re-read its own output");
+	check(fabsf(again.body.height - p.body.height) <= 0.00051f &&
+	      fabsf(again.body.arm_span - p.body.arm_span) <= 0.00051f &&
+	      again.seated == p.seated && again.saved_unix == p.saved_unix,
+	      "round trip changed the profile");
+	return 0;
+}
