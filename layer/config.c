@@ -64,7 +64,7 @@ static bool parse_pose(const cJSON *item, eb_pose *out_pose)
 			if (!vector_in(field, 3, 2.0, pose.position))
 				return false;
 		} else if (strcmp(field->string, "orientation") == 0) {
-			if (!vector_in(field, 4, 1.0, pose.orientation))
+			if (!vector_in(field, 4, 4.0, pose.orientation))
 				return false;
 			if (glm_quat_norm(pose.orientation) < 0.5f)
 				return false;

@@ -31,3 +31,32 @@ layer_shm_dep = declare_dependency(link_with: layer_shm_lib,
   dependencies: [cglm_dep, threads_dep, rt_dep])
 
 # --- the API layer
+layer_inc = include_directories('include', '.')
+install_headers('include/embody/XR_EMBODYX_avatar_pose.h', subdir: 'embody')
+layer_sources = files(
+  'avatar_bridge.c',
+  'avatar_step.c',
+  'dispatch.c',
+  'extension.c',
+  'hook_actions.c',
+  'hook_events.c',
+  'hook_frame.c',
+  'hook_instance.c',
+  'hook_session.c',
+  'instance.c',
+  'negotiate.c',
+  'session.c',
+)
+layer_version_script = meson.current_source_dir() / 'layer.version'
+layer_deps = [embody_config_dep, layer_shm_dep, solver_dep, openxr_headers_dep, cjson_dep,
+  cglm_dep, threads_dep, rt_dep, m_dep]
+embody_layer = shared_library('XrApiLayer_embody', layer_sources,
+  include_directories: layer_inc,
+  dependencies: layer_deps,
+  gnu_symbol_visibility: 'hidden',
+  link_args: ['-Wl,--version-script=' + layer_version_script],
+  link_depends: layer_version_script,
+  install: true)
+# For tests and tools that exercise the layer's parts without the loader.
+layer_internal_dep = declare_dependency(include_directories: layer_inc,
+  dependencies: [embody_config_dep, solver_dep, openxr_headers_dep, cglm_dep, threads_dep, m_dep])

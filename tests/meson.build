@@ -55,6 +55,25 @@ endforeach
 # --- bvh2trace [bvh area]
 
 # --- layer [layer area]
+layer_bridge_test = executable('test_layer_bridge', 'layer/test_bridge.c', '../layer/avatar_bridge.c',
+  dependencies: [layer_internal_dep, cmocka_dep])
+test('layer_bridge', layer_bridge_test, suite: 'layer')
+test('layer_config', executable('test_layer_config', 'layer/test_config.c',
+    dependencies: [layer_internal_dep, cmocka_dep]),
+  suite: 'layer')
+test('layer_fuzz_config', executable('fuzz_layer_config', 'layer/fuzz_config.c', 'shm/fuzz_main.c',
+    dependencies: [layer_internal_dep]),
+  args: ['-n', '20000', meson.current_source_dir() / 'layer' / 'corpus_config'],
+  suite: 'layer', timeout: 120)
+test('layer_negotiate', executable('test_layer_negotiate', 'layer/test_negotiate.c',
+    dependencies: [layer_internal_dep, cmocka_dep, dl_dep]),
+  args: [embody_layer.full_path()], depends: [embody_layer],
+  suite: 'layer')
+if add_languages('cpp', required: false, native: false)
+  test('layer_header_cpp', executable('test_layer_header_cpp', 'layer/header_cpp.cpp',
+      include_directories: layer_inc, dependencies: [openxr_headers_dep]),
+    suite: 'layer')
+endif
 
 # --- shared memory [shm area]
 test('shm_block', executable('test_shm_block', 'shm/test_shm_block.c',

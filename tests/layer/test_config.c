@@ -1,0 +1,238 @@
+/* The config file: every key reaches the solver settings, unknown keys and bad
+ * values are named in the log and lose nothing else, missing files give defaults. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cmocka.h>
+
+#include "config.h"
+
+static char log_path[] = "/tmp/embody-test-config-log-XXXXXX";
+static long log_offset;
+
+/* The log lines written since the previous call. */
+static char *new_log(void)
+{
+	static char text[16384];
+	FILE *file = fopen(log_path, "r");
+	assert_non_null(file);
+	fseek(file, log_offset, SEEK_SET);
+	size_t n = fread(text, 1, sizeof(text) - 1, file);
+	text[n] = '\0';
+	log_offset = ftell(file);
+	fclose(file);
+	return text;
+}
+
+static bool parse(const char *json, ebl_config *config)
+{
+	new_log();
+	return ebl_config_parse(json, strlen(json), "test.json", config);
+}
+
+static void empty_object_gives_defaults(void **state)
+{
+	(void)state;
+	ebl_config config;
+	assert_true(parse("{}", &config));
+	assert_true(config.shared_memory);
+	assert_false(config.has_arm_solver);
+	assert_int_equal(config.binding_count, 0);
+	eb_config solver, untouched;
+	memset(&solver, 0x5a, sizeof(solver));
+	memcpy(&untouched, &solver, sizeof(solver));
+	ebl_config_apply(&config, &solver);
+	assert_memory_equal(&solver, &untouched, sizeof(solver));
+	assert_string_equal(new_log(), "");
+}
+
+static void every_key_applies(void **state)
+{
+	(void)state;
+	const char *json = "{\"solver\": \"fabrik\", \"forward\": \"slerp\","
+	                   " \"calibration\": {\"capture_seconds\": 1.5, \"bindings\": {"
+	                   "   \"/interaction_profiles/htc/vive_controller\": {\"advance\": \"/user/hand/left/input/trackpad/click\","
+	                   "      \"cancel\": \"/user/hand/left/input/menu/click\"}}},"
+	                   " \"offsets\": {\"view_to_head\": {\"position\": [0, -0.08, 0.09]},"
+	                   "   \"grip_to_wrist_left\": {\"position\": [0.01, 0.02, 0.1], \"orientation\": [0, 0, 0, 2]},"
+	                   "   \"body_back_shift\": 0.12},"
+	                   " \"body\": {\"height\": 1.9, \"arm_span\": 1.95},"
+	                   " \"shared_memory\": false, \"log_level\": \"warn\"}";
+	ebl_config config;
+	assert_true(parse(json, &config));
+	assert_string_equal(new_log(), "");
+	eb_config solver;
+	memset(&solver, 0, sizeof(solver));
+	ebl_config_apply(&config, &solver);
+	assert_int_equal(solver.arm_solver, EB_ARM_SOLVER_FABRIK);
+	assert_int_equal(solver.forward, EB_FORWARD_SLERP);
+	assert_float_equal(solver.calibration.capture_seconds, 1.5f, 1e-6);
+	assert_float_equal(solver.view_to_head.position[1], -0.08f, 1e-6);
+	assert_float_equal(solver.view_to_head.orientation[3], 1.0f, 1e-6);
+	assert_float_equal(solver.grip_to_wrist[EB_SIDE_LEFT].position[2], 0.1f, 1e-6);
+	assert_float_equal(solver.grip_to_wrist[EB_SIDE_LEFT].orientation[3], 1.0f, 1e-6); /* normalised */
+	assert_float_equal(solver.grip_to_wrist[EB_SIDE_RIGHT].orientation[3], 0.0f, 1e-6); /* untouched */
+	assert_float_equal(solver.body_back_shift, 0.12f, 1e-6);
+	assert_float_equal(solver.body_override.height, 1.9f, 1e-6);
+	assert_float_equal(solver.body_override.arm_span, 1.95f, 1e-6);
+	assert_false(config.shared_memory);
+	assert_true(config.has_log_level);
+	assert_int_equal(config.log_level, EBL_LOG_WARN);
+	const ebl_config_binding *vive = ebl_config_find_binding(&config, "/interaction_profiles/htc/vive_controller");
+	assert_non_null(vive);
+	assert_string_equal(vive->advance, "/user/hand/left/input/trackpad/click");
+	assert_string_equal(vive->cancel, "/user/hand/left/input/menu/click");
+	assert_string_equal(vive->grip_left, "");
+	assert_null(ebl_config_find_binding(&config, "/interaction_profiles/oculus/touch_controller"));
+}
+
+static void unknown_keys_are_named_and_the_rest_applies(void **state)
+{
+	(void)state;
+	ebl_config config;
+	assert_true(parse("{\"solvr\": \"ccd\", \"solver\": \"ccd\", \"body\": {\"weight\": 80, \"height\": 1.6}}", &config));
+	const char *log = new_log();
+	assert_non_null(strstr(log, "unknown key \"solvr\""));
+	assert_non_null(strstr(log, "unknown key body.weight"));
+	assert_true(config.has_arm_solver);
+	assert_int_equal(config.arm_solver, EB_ARM_SOLVER_CCD);
+	assert_float_equal(config.body_override.height, 1.6f, 1e-6);
+}
+
+static void bad_values_are_rejected_and_defaults_kept(void **state)
+{
+	(void)state;
+	ebl_config config;
+	assert_true(parse("{\"solver\": \"magic\", \"forward\": 3, \"shared_memory\": \"yes\","
+	                  " \"log_level\": \"loud\", \"body\": {\"height\": 12, \"arm_span\": 1.7},"
+	                  " \"offsets\": {\"view_to_head\": {\"position\": [0, 0]}, \"body_back_shift\": \"far\"},"
+	                  " \"calibration\": {\"capture_seconds\": -1, \"bindings\": {"
+	                  "   \"/interaction_profiles/valve/index_controller\": {\"advance\": \"a/click\"},"
+	                  "   \"not_a_profile\": {}}}}",
+	                  &config));
+	const char *log = new_log();
+	const char *expected[] = {"solver must be",   "forward must be",      "shared_memory must be",
+	                          "log_level must be", "body.height must be",  "offsets.view_to_head is not valid",
+	                          "offsets.body_back_shift is not valid", "capture_seconds must be",
+	                          "index_controller\".advance must be", "\"not_a_profile\" is not"};
+	for (size_t i = 0; i < sizeof(expected) / sizeof(expected[0]); i++) {
+		if (!strstr(log, expected[i]))
+			fail_msg("no log line containing \"%s\" in:\n%s", expected[i], log);
+	}
+	assert_false(config.has_arm_solver);
+	assert_false(config.has_forward);
+	assert_true(config.shared_memory);
+	assert_false(config.has_log_level);
+	assert_float_equal(config.body_override.height, 0.0f, 0.0);
+	assert_float_equal(config.body_override.arm_span, 1.7f, 1e-6); /* the good key in the same object stays */
+	assert_false(config.has_view_to_head);
+	assert_false(config.has_body_back_shift);
+	assert_false(config.has_capture_seconds);
+	assert_int_equal(config.binding_count, 0);
+}
+
+static void not_json_gives_defaults(void **state)
+{
+	(void)state;
+	ebl_config config;
+	assert_false(parse("{\"solver\": \"ccd\"", &config));
+	assert_non_null(strstr(new_log(), "not a JSON object"));
+	assert_false(config.has_arm_solver);
+	assert_true(config.shared_memory);
+	assert_false(parse("[1, 2]", &config));
+	assert_false(parse("", &config));
+}
+
+static void later_binding_for_a_profile_replaces_earlier(void **state)
+{
+	(void)state;
+	ebl_config config;
+	assert_true(parse("{\"calibration\": {\"bindings\": {"
+	                  "\"/interaction_profiles/khr/simple_controller\": {\"advance\": \"/user/hand/left/input/select/click\"},"
+	                  "\"/interaction_profiles/khr/simple_controller\": {\"advance\": \"/user/hand/right/input/menu/click\"}}}}",
+	                  &config));
+	assert_int_equal(config.binding_count, 1);
+	assert_string_equal(config.bindings[0].advance, "/user/hand/right/input/menu/click");
+}
+
+static void load_finds_the_file_by_environment(void **state)
+{
+	(void)state;
+	char dir[] = "/tmp/embody-test-config-XXXXXX";
+	assert_non_null(mkdtemp(dir));
+	char path[512];
+	snprintf(path, sizeof(path), "%s/embody", dir);
+	assert_int_equal(mkdir(path, 0700), 0);
+	snprintf(path, sizeof(path), "%s/embody/config.json", dir);
+	FILE *file = fopen(path, "w");
+	fputs("{\"solver\": \"ccd\"}", file);
+	fclose(file);
+
+	unsetenv("EMBODY_CONFIG");
+	setenv("XDG_CONFIG_HOME", dir, 1);
+	ebl_config config;
+	assert_true(ebl_config_load(&config));
+	assert_true(config.has_arm_solver);
+	assert_int_equal(config.arm_solver, EB_ARM_SOLVER_CCD);
+
+	char other[512];
+	snprintf(other, sizeof(other), "%s/other.json", dir);
+	file = fopen(other, "w");
+	fputs("{\"solver\": \"fabrik\"}", file);
+	fclose(file);
+	setenv("EMBODY_CONFIG", other, 1);
+	assert_true(ebl_config_load(&config));
+	assert_int_equal(config.arm_solver, EB_ARM_SOLVER_FABRIK);
+
+	/* A named file that is missing is worth a warning; defaults are used. */
+	new_log();
+	snprintf(other, sizeof(other), "%s/missing.json", dir);
+	setenv("EMBODY_CONFIG", other, 1);
+	assert_false(ebl_config_load(&config));
+	assert_false(config.has_arm_solver);
+	assert_non_null(strstr(new_log(), "missing.json"));
+
+	/* No file at the default place: silently the defaults. */
+	unsetenv("EMBODY_CONFIG");
+	setenv("XDG_CONFIG_HOME", "/nonexistent-embody-test", 1);
+	assert_true(ebl_config_load(&config));
+	assert_false(config.has_arm_solver);
+	assert_string_equal(new_log(), "");
+
+	unlink(path);
+	unlink(path[0] ? path : "");
+	snprintf(other, sizeof(other), "%s/other.json", dir);
+	unlink(other);
+	snprintf(path, sizeof(path), "%s/embody", dir);
+	rmdir(path);
+	rmdir(dir);
+}
+
+int main(void)
+{
+	int fd = mkstemp(log_path);
+	assert_true(fd >= 0);
+	close(fd);
+	setenv("EMBODY_LOG_FILE", log_path, 1);
+	setenv("EMBODY_LOG", "info", 1);
+	/* stderr stays quiet enough; the file is what the tests read */
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(empty_object_gives_defaults),
+		cmocka_unit_test(every_key_applies),
+		cmocka_unit_test(unknown_keys_are_named_and_the_rest_applies),
+		cmocka_unit_test(bad_values_are_rejected_and_defaults_kept),
+		cmocka_unit_test(not_json_gives_defaults),
+		cmocka_unit_test(later_binding_for_a_profile_replaces_earlier),
+		cmocka_unit_test(load_finds_the_file_by_environment),
+	};
+	int failed = cmocka_run_group_tests(tests, NULL, NULL);
+	unlink(log_path);
+	return failed;
+}
