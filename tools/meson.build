@@ -13,6 +13,7 @@ embody_trace_dep = declare_dependency(link_with: embody_trace_lib,
   dependencies: [solver_dep, cjson_dep, cglm_dep, m_dep])
 
 # --- replay runtime [replay area]
+subdir('replay-runtime')
 
 # --- embody-client [replay area]
 
@@ -55,6 +56,21 @@ embody_shm_reader_dep = declare_dependency(link_with: embody_shm_reader_lib,
 executable('embody-dump', 'embody-dump.c',
   dependencies: [embody_shm_reader_dep],
   install: true)
+
+if cairo_dep.found()
+  embody_view_inc = include_directories('view')
+  embody_view_lib = static_library('embody_view',
+    files('view/view_frame.c', 'view/view_jsonl.c', 'view/view_draw.c'),
+    include_directories: embody_view_inc,
+    dependencies: [embody_shm_reader_dep, solver_dep, cjson_dep, cairo_dep, m_dep],
+    pic: true)
+  embody_view_dep = declare_dependency(link_with: embody_view_lib,
+    include_directories: embody_view_inc,
+    dependencies: [embody_shm_reader_dep, solver_dep, cjson_dep, cairo_dep, m_dep])
+  executable('embody-view', 'embody-view.c',
+    dependencies: [embody_view_dep],
+    install: true)
+endif
 
 # --- monado-feed [forward area]
 monado_feed_exe = executable('monado-feed',

@@ -1,0 +1,26 @@
+# The replay runtime: an OpenXR runtime that plays an embody trace. Its
+# manifest lands next to the library: build/tools/replay-runtime/embody_replay_runtime.json.
+replay_runtime_map = files('runtime.map')
+replay_runtime = shared_module('embody_replay_runtime',
+  files(
+    'runtime_actions.c',
+    'runtime_handles.c',
+    'runtime_instance.c',
+    'runtime_negotiate.c',
+    'runtime_paths.c',
+    'runtime_pose.c',
+    'runtime_profiles.c',
+    'runtime_session.c',
+    'runtime_spaces.c',
+    'runtime_swapchain.c',
+  ),
+  include_directories: include_directories('../../layer'),
+  dependencies: [embody_trace_dep, openxr_headers_dep, threads_dep, cglm_dep, m_dep],
+  gnu_symbol_visibility: 'hidden',
+  link_args: ['-Wl,--version-script=' + meson.current_source_dir() / 'runtime.map'],
+  link_depends: replay_runtime_map)
+
+replay_runtime_manifest = configure_file(
+  input: 'embody_replay_runtime.json.in',
+  output: 'embody_replay_runtime.json',
+  configuration: {'LIBRARY': 'libembody_replay_runtime.so'})
