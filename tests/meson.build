@@ -23,6 +23,16 @@ test('monado_feed', executable('test_monado_feed',
   args: [monado_feed_exe],
   suite: 'monado-feed')
 
+# The monado suite: SKIPPED (exit 77, with the reason) unless MONADO_RUNTIME_JSON
+# names Monado's runtime manifest; see docs/monado.md [forward area]
+monado_suite_args = ['--feeder', monado_feed_exe,
+  '--layer-manifests', meson.project_build_root() / 'manifest']
+if is_variable('embody_client_exe')
+  monado_suite_args += ['--client', get_variable('embody_client_exe')]
+endif
+test('monado', find_program('monado/monado_suite.sh'), args: monado_suite_args,
+  suite: 'monado', is_parallel: false, timeout: 180)
+
 # --- calibration and profile [calibration area]
 calibration_synth = files('calibration/tpose_synth.c')
 foreach t : ['calibration_fit', 'calibration_machine']
