@@ -35,7 +35,7 @@ test('monado', find_program('monado/monado_suite.sh'), args: monado_suite_args,
 
 # --- calibration and profile [calibration area]
 calibration_synth = files('calibration/tpose_synth.c')
-foreach t : ['calibration_fit', 'calibration_machine']
+foreach t : ['calibration_fit', 'calibration_machine', 'calibration_avatar']
   test(t,
     executable('test_' + t, 'calibration/test_' + t + '.c', calibration_synth,
       dependencies: [solver_dep, cmocka_dep]),
