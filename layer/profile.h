@@ -61,4 +61,9 @@ char *ebl_profile_format(const ebl_profile *profile);
 ebl_profile_result ebl_profile_save(const char *path, const ebl_profile *profile, char *err,
                                     size_t errlen);
 
+/* After a calibration reset: the profile is moved aside to `path`.old so the next
+ * run starts uncalibrated (and the user can still restore it by hand). A missing
+ * profile is OK; a newer-format one is left in place (EBL_PROFILE_NEWER). */
+ebl_profile_result ebl_profile_forget(const char *path, char *err, size_t errlen);
+
 #endif

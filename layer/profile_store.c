@@ -267,3 +267,28 @@ ebl_profile_result ebl_profile_save(const char *path, const ebl_profile *profile
 		     path, path);
 	return EBL_PROFILE_OK;
 }
+
+ebl_profile_result ebl_profile_forget(const char *path, char *err, size_t errlen)
+{
+	if (err && errlen > 0)
+		err[0] = '\0';
+	ebl_profile existing;
+	char why[512];
+	ebl_profile_result old = ebl_profile_load(path, &existing, why, sizeof(why));
+	if (old == EBL_PROFILE_MISSING)
+		return EBL_PROFILE_OK;
+	if (old == EBL_PROFILE_NEWER)
+		return fail(EBL_PROFILE_NEWER, err, errlen,
+		            "not resetting: %s was written by a newer embody and is kept", path);
+	if (old == EBL_PROFILE_IO_ERROR)
+		return fail(EBL_PROFILE_IO_ERROR, err, errlen, "cannot reset the profile: %s", why);
+	char kept[4096];
+	int n = snprintf(kept, sizeof(kept), "%s.old", path);
+	if (n < 0 || (size_t)n >= sizeof(kept))
+		return fail(EBL_PROFILE_IO_ERROR, err, errlen, "profile path too long: %s", path);
+	if (rename(path, kept) != 0)
+		return fail(EBL_PROFILE_IO_ERROR, err, errlen, "cannot move %s aside (%s)", path,
+		            strerror(errno));
+	sync_folder_of(path);
+	return EBL_PROFILE_OK;
+}

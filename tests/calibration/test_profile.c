@@ -397,6 +397,27 @@ static void odd_files_are_not_touched(void **state)
 	assert_non_null(strstr(err, "too large"));
 }
 
+static void reset_moves_the_profile_aside(void **state)
+{
+	(void)state;
+	char path[512], old[600], err[512];
+	path_in_root(path, sizeof(path), "reset/profile.json");
+	snprintf(old, sizeof(old), "%s.old", path);
+	assert_int_equal(ebl_profile_forget(path, err, sizeof(err)), EBL_PROFILE_OK); /* nothing yet */
+	ebl_profile mine = {.body = {1.58f, 1.6f}};
+	assert_int_equal(ebl_profile_save(path, &mine, err, sizeof(err)), EBL_PROFILE_OK);
+	assert_int_equal(ebl_profile_forget(path, err, sizeof(err)), EBL_PROFILE_OK);
+	ebl_profile p;
+	assert_int_equal(ebl_profile_load(path, &p, err, sizeof(err)), EBL_PROFILE_MISSING);
+	assert_int_equal(ebl_profile_load(old, &p, err, sizeof(err)), EBL_PROFILE_OK);
+	assert_float_equal(p.body.height, 1.58f, 0.0005f);
+
+	const char *newer = "{\"format_version\": 2}";
+	write_file(path, newer, strlen(newer));
+	assert_int_equal(ebl_profile_forget(path, err, sizeof(err)), EBL_PROFILE_NEWER);
+	assert_int_equal(ebl_profile_load(path, &p, err, sizeof(err)), EBL_PROFILE_NEWER);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -412,6 +433,7 @@ int main(void)
 		cmocka_unit_test(failed_write_keeps_the_previous_profile),
 		cmocka_unit_test(implausible_body_is_not_saved),
 		cmocka_unit_test(odd_files_are_not_touched),
+		cmocka_unit_test(reset_moves_the_profile_aside),
 	};
 	umask(022);
 	return cmocka_run_group_tests(tests, make_root, remove_root);
