@@ -69,66 +69,90 @@ void eb_forward_history_reset(eb_forward_history_state *state, float yaw, bool h
 	state->has_yaw = has_yaw;
 }
 
+/* Each sample stands for the interval since the previous one, valued at the
+ * interval's middle (trapezoid rule): weighting the newest value alone would
+ * lead the mean by dt/2, which differs between frame rates. The interval's
+ * integral is stored with the sample so the window sum is one pass of adds. */
+static void integrate(const vec3 value, bool ok, const vec3 older, bool older_ok, float dt,
+                      vec3 out_area)
+{
+	glm_vec3_zero(out_area);
+	if (!ok)
+		return;
+	if (older_ok) {
+		glm_vec3_add((float *)value, (float *)older, out_area);
+		glm_vec3_scale(out_area, 0.5f * dt, out_area);
+	} else {
+		glm_vec3_scale((float *)value, dt, out_area);
+	}
+}
+
 static void push(eb_forward_history_state *state, const eb_forward_frame *frame, float dt)
 {
+	const eb_forward_sample *older = state->count > 0 ? &state->samples[state->newest] : NULL;
+	eb_forward_sample s;
+	s.dt = dt;
+	s.head_ok = frame->head_ok;
+	s.hands_ok = frame->hands_ok;
+	glm_vec3_copy((float *)frame->head_dir, s.head_dir);
+	glm_vec3_copy((float *)frame->hands_dir, s.hands_dir);
+	if (frame->hands_ok) {
+		vec3 side;
+		if (frame->head_ok)
+			glm_vec3_copy(s.head_dir, side);
+		else
+			eb_forward_dir_of(state->yaw, side);
+		if (glm_vec3_dot(s.hands_dir, side) < 0.0f)
+			glm_vec3_negate(s.hands_dir);
+	}
+	integrate(s.head_dir, s.head_ok, older ? older->head_dir : s.head_dir,
+	          older && older->head_ok, dt, s.head_area);
+	integrate(s.hands_dir, s.hands_ok, older ? older->hands_dir : s.hands_dir,
+	          older && older->hands_ok, dt, s.hands_area);
+
 	state->newest = (state->newest + 1) % EB_FORWARD_HISTORY_CAPACITY;
 	if (state->count < EB_FORWARD_HISTORY_CAPACITY)
 		state->count++;
-	eb_forward_sample *s = &state->samples[state->newest];
-	s->dt = dt;
-	s->head_ok = frame->head_ok;
-	s->hands_ok = frame->hands_ok;
-	glm_vec3_copy((float *)frame->head_dir, s->head_dir);
-	glm_vec3_copy((float *)frame->hands_dir, s->hands_dir);
-	if (!frame->hands_ok)
-		return;
-	vec3 side;
-	if (frame->head_ok)
-		glm_vec3_copy(s->head_dir, side);
-	else
-		eb_forward_dir_of(state->yaw, side);
-	if (glm_vec3_dot(s->hands_dir, side) < 0.0f)
-		glm_vec3_negate(s->hands_dir);
+	state->samples[state->newest] = s;
 }
 
-/* Time-weighted mean direction over the window; returns the fraction of the
- * window covered by usable samples (0 when the directions cancel out). A
- * sample stands for the interval since the previous one, taken at the
- * interval's middle (trapezoid rule): weighting the newest value alone would
- * lead the mean by dt/2, which differs between frame rates. */
-static float window_mean(const eb_forward_history_state *state, bool hands, vec3 out_mean)
+typedef struct window_means {
+	vec3 head, hands;           /* unit mean directions (zero if none) */
+	float head_cover, hands_cover; /* fraction of the window with usable samples */
+} window_means;
+
+static float finish_mean(const vec3 sum, float covered, vec3 out_mean)
+{
+	float length = glm_vec3_norm((float *)sum);
+	if (!(length > 1e-6f)) {
+		glm_vec3_zero(out_mean);
+		return 0.0f; /* none, or directions that cancel out */
+	}
+	glm_vec3_scale((float *)sum, 1.0f / length, out_mean);
+	return covered / EB_FORWARD_WINDOW_SECONDS;
+}
+
+/* Time-weighted means of both directions over the window; the oldest sample
+ * counts with the part of its interval that is inside. */
+static void window_means_of(const eb_forward_history_state *state, window_means *out)
 {
 	float remaining = EB_FORWARD_WINDOW_SECONDS;
-	float covered = 0.0f;
-	vec3 sum = GLM_VEC3_ZERO_INIT;
+	float head_covered = 0.0f, hands_covered = 0.0f;
+	vec3 head_sum = GLM_VEC3_ZERO_INIT, hands_sum = GLM_VEC3_ZERO_INIT;
 	int index = state->newest;
 	for (int i = 0; i < state->count && remaining > 0.0f; i++) {
 		const eb_forward_sample *s = &state->samples[index];
-		int older_index = (index + EB_FORWARD_HISTORY_CAPACITY - 1) % EB_FORWARD_HISTORY_CAPACITY;
-		const eb_forward_sample *older = i + 1 < state->count ? &state->samples[older_index] : NULL;
 		float w = glm_min(s->dt, remaining);
+		float part = w / s->dt;
 		remaining -= w;
-		bool ok = hands ? s->hands_ok : s->head_ok;
-		if (ok) {
-			const float *value = hands ? s->hands_dir : s->head_dir;
-			bool older_ok = older && (hands ? older->hands_ok : older->head_ok);
-			if (older_ok) {
-				glm_vec3_muladds((float *)value, 0.5f * w, sum);
-				glm_vec3_muladds((float *)(hands ? older->hands_dir : older->head_dir), 0.5f * w, sum);
-			} else {
-				glm_vec3_muladds((float *)value, w, sum);
-			}
-			covered += w;
-		}
-		index = older_index;
+		glm_vec3_muladds((float *)s->head_area, part, head_sum);
+		glm_vec3_muladds((float *)s->hands_area, part, hands_sum);
+		head_covered += s->head_ok ? w : 0.0f;
+		hands_covered += s->hands_ok ? w : 0.0f;
+		index = (index + EB_FORWARD_HISTORY_CAPACITY - 1) % EB_FORWARD_HISTORY_CAPACITY;
 	}
-	float length = glm_vec3_norm(sum);
-	if (!(length > 1e-6f)) {
-		glm_vec3_zero(out_mean);
-		return 0.0f;
-	}
-	glm_vec3_scale(sum, 1.0f / length, out_mean);
-	return covered / EB_FORWARD_WINDOW_SECONDS;
+	out->head_cover = finish_mean(head_sum, head_covered, out->head);
+	out->hands_cover = finish_mean(hands_sum, hands_covered, out->hands);
 }
 
 static float stability(const vec3 newest, const vec3 mean, float coverage, float lo, float hi)
@@ -163,8 +187,10 @@ float eb_forward_history_step(eb_forward_history_state *state, const eb_forward_
 	if (!(dt > 0.0f))
 		return state->yaw;
 
-	vec3 mean_head;
-	float coverage = window_mean(state, false, mean_head);
+	window_means means;
+	window_means_of(state, &means);
+	float *mean_head = means.head;
+	float coverage = means.head_cover;
 	const eb_forward_sample *newest = &state->samples[state->newest];
 	float head_stable = stability(newest->head_dir, mean_head, coverage,
 	                              EB_HISTORY_HEAD_STABLE_LO, EB_HISTORY_HEAD_STABLE_HI);
@@ -180,8 +206,8 @@ float eb_forward_history_step(eb_forward_history_state *state, const eb_forward_
 	float blend_target = head_yaw;
 	float rate_head = 0.0f;
 
-	vec3 mean_hands;
-	float hands_coverage = frame->hands_ok ? window_mean(state, true, mean_hands) : 0.0f;
+	float *mean_hands = means.hands;
+	float hands_coverage = frame->hands_ok ? means.hands_cover : 0.0f;
 	if (hands_coverage > 0.0f) {
 		float hands_stable = stability(newest->hands_dir, mean_hands, hands_coverage,
 		                               EB_HISTORY_HANDS_STABLE_LO, EB_HISTORY_HANDS_STABLE_HI);

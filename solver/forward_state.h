@@ -20,7 +20,9 @@
 typedef struct eb_forward_sample {
 	vec3 head_dir;  /* horizontal unit head forward, stage */
 	vec3 hands_dir; /* horizontal unit perpendicular to the hand line, on the head's side */
-	float dt;       /* seconds this sample stands for */
+	vec3 head_area;  /* integral of head_dir over the interval (trapezoid), 0 if not ok */
+	vec3 hands_area; /* the same for hands_dir */
+	float dt;       /* seconds this sample stands for (> 0) */
 	bool head_ok;
 	bool hands_ok;
 } eb_forward_sample;
