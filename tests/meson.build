@@ -100,3 +100,14 @@ test('shm_fuzz_reader', executable('fuzz_shm_reader',
     dependencies: [embody_shm_reader_dep]),
   args: ['-n', '20000'],
   suite: 'shm', timeout: 120)
+if cairo_dep.found()
+  test('shm_view', executable('test_view', 'shm/test_view.c',
+      dependencies: [embody_view_dep, cmocka_dep]),
+    args: [meson.current_source_dir() / 'shm' / 'data'],
+    suite: 'shm')
+  test('shm_fuzz_view_line', executable('fuzz_view_line',
+      'shm/fuzz_view_line.c', 'shm/fuzz_main.c',
+      dependencies: [embody_view_dep]),
+    args: ['-n', '10000', meson.current_source_dir() / 'shm' / 'data'],
+    suite: 'shm', timeout: 120)
+endif
