@@ -16,6 +16,18 @@ embody_trace_dep = declare_dependency(link_with: embody_trace_lib,
 subdir('replay-runtime')
 
 # --- embody-client [replay area]
+embody_client_sources = files(
+  'embody-client/client_actions.c',
+  'embody-client/client_extensions.c',
+  'embody-client/client_frame.c',
+  'embody-client/client_options.c',
+  'embody-client/client_xr.c',
+  'embody-client/embody_client.c',
+)
+embody_client_exe = executable('embody-client', embody_client_sources,
+  include_directories: include_directories('embody-client'),
+  dependencies: [openxr_loader_dep, cjson_dep],
+  install: true)
 
 # --- bvh2trace [bvh area]
 embody_bvh_inc = include_directories('bvh')
@@ -53,7 +65,7 @@ embody_shm_reader_dep = declare_dependency(link_with: embody_shm_reader_lib,
   include_directories: embody_shm_reader_inc,
   dependencies: [layer_shm_dep, solver_dep, cjson_dep])
 
-executable('embody-dump', 'embody-dump.c',
+embody_dump_exe = executable('embody-dump', 'embody-dump.c',
   dependencies: [embody_shm_reader_dep],
   install: true)
 
@@ -67,7 +79,7 @@ if cairo_dep.found()
   embody_view_dep = declare_dependency(link_with: embody_view_lib,
     include_directories: embody_view_inc,
     dependencies: [embody_shm_reader_dep, solver_dep, cjson_dep, cairo_dep, m_dep])
-  executable('embody-view', 'embody-view.c',
+  embody_view_exe = executable('embody-view', 'embody-view.c',
     dependencies: [embody_view_dep],
     install: true)
 endif
