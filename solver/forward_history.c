@@ -121,7 +121,7 @@ typedef struct window_means {
 	float head_cover, hands_cover; /* fraction of the window with usable samples */
 } window_means;
 
-static float finish_mean(const vec3 sum, float covered, vec3 out_mean)
+static float finish_mean(const vec3 sum, float covered, float window, vec3 out_mean)
 {
 	float length = glm_vec3_norm((float *)sum);
 	if (!(length > 1e-6f)) {
@@ -129,7 +129,7 @@ static float finish_mean(const vec3 sum, float covered, vec3 out_mean)
 		return 0.0f; /* none, or directions that cancel out */
 	}
 	glm_vec3_scale((float *)sum, 1.0f / length, out_mean);
-	return covered / EB_FORWARD_WINDOW_SECONDS;
+	return covered / window;
 }
 
 /* Time-weighted means of both directions over the window; the oldest sample
@@ -151,8 +151,12 @@ static void window_means_of(const eb_forward_history_state *state, window_means 
 		hands_covered += s->hands_ok ? w : 0.0f;
 		index = (index + EB_FORWARD_HISTORY_CAPACITY - 1) % EB_FORWARD_HISTORY_CAPACITY;
 	}
-	out->head_cover = finish_mean(head_sum, head_covered, out->head);
-	out->hands_cover = finish_mean(hands_sum, hands_covered, out->hands);
+	/* Above EB_FORWARD_HISTORY_CAPACITY / window Hz the full buffer is the window. */
+	float window = EB_FORWARD_WINDOW_SECONDS;
+	if (remaining > 0.0f && state->count == EB_FORWARD_HISTORY_CAPACITY)
+		window -= remaining;
+	out->head_cover = finish_mean(head_sum, head_covered, window, out->head);
+	out->hands_cover = finish_mean(hands_sum, hands_covered, window, out->hands);
 }
 
 static float stability(const vec3 newest, const vec3 mean, float coverage, float lo, float hi)

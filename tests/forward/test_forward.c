@@ -307,6 +307,35 @@ static void test_slerp_body_turn_arms_crossed(void **unused)
 	body_turns_arms_crossed(EB_FORWARD_SLERP);
 }
 
+/* A 90 degree turn is followed at any plausible rate, also beyond the 230 Hz
+ * where the history buffer holds less than the whole window. */
+static void body_turn_any_rate(eb_forward_kind kind)
+{
+	const float rates[] = {30.0f, 60.0f, 72.0f, 90.0f, 120.0f, 144.0f, 240.0f, 500.0f, 1000.0f};
+	g_turn_from = DEG(10.0f);
+	g_turn_by = DEG(90.0f);
+	for (size_t i = 0; i < sizeof(rates) / sizeof(rates[0]); i++) {
+		turn_result r = {-1.0f, 0.0f};
+		run(kind, rates[i], 4.0f, body_turn, check_turn, &r);
+		printf("# kind %d at %.0f Hz: error 1 s after a 90 degree turn %.2f deg, max later %.2f deg\n",
+		       kind, rates[i], r.error_after_1s, r.max_error_late);
+		assert_true(r.error_after_1s >= 0.0f && r.error_after_1s < 3.0f);
+		assert_true(r.max_error_late < 3.0f);
+	}
+}
+
+static void test_history_body_turn_any_rate(void **unused)
+{
+	(void)unused;
+	body_turn_any_rate(EB_FORWARD_HISTORY);
+}
+
+static void test_slerp_body_turn_any_rate(void **unused)
+{
+	(void)unused;
+	body_turn_any_rate(EB_FORWARD_SLERP);
+}
+
 static void test_history_body_turn(void **unused)
 {
 	(void)unused;
@@ -647,6 +676,8 @@ int main(void)
 		cmocka_unit_test(test_slerp_crossed_arms),
 		cmocka_unit_test(test_history_body_turn),
 		cmocka_unit_test(test_slerp_body_turn),
+		cmocka_unit_test(test_history_body_turn_any_rate),
+		cmocka_unit_test(test_slerp_body_turn_any_rate),
 		cmocka_unit_test(test_history_body_turn_arms_crossed),
 		cmocka_unit_test(test_slerp_body_turn_arms_crossed),
 		cmocka_unit_test(test_history_rate_independence),
