@@ -60,7 +60,7 @@ eb_body_place(const eb_skeleton *skeleton, const eb_pose *P_stage_head, float bo
 
 	float twist = body_yaw + EB_NECK_TWIST_SHARE * wrap_angle(eb_head_yaw(P_stage_head->orientation) - body_yaw);
 	versor swing, q_twist;
-	glm_quat_from_vecs(up, neck_up, swing);
+	eb_quat_from_unit_vecs(up, neck_up, swing);
 	eb_quat_yaw(twist, q_twist);
 	glm_quat_mul(swing, q_twist, neck->orientation);
 
@@ -78,7 +78,7 @@ eb_body_place(const eb_skeleton *skeleton, const eb_pose *P_stage_head, float bo
 	glm_vec3_scale(spine_dir, -upper_spine, v);
 	glm_vec3_add(neck->position, v, chest->position);
 	versor lean;
-	glm_quat_from_vecs(up, spine_dir, lean);
+	eb_quat_from_unit_vecs(up, spine_dir, lean);
 	glm_quat_mul(lean, q_body, chest->orientation);
 
 	/* Spine and hips hang straight below the chest. */

@@ -8,12 +8,21 @@
 #define EB_BOX_SIDE_MARGIN 0.05f
 #define EB_BOX_REACH_FACTOR 1.5f
 /* Half-width of the blend band around the wall, as a share of arm length. */
-#define EB_BLEND_BAND 0.12f
+#define EB_BLEND_BAND 0.25f
 
 /* Pole offsets from the shoulder, body frame (x outward from the midline, y up,
- * z toward the back), in arm lengths. */
-static const vec3 macro_offset = {0.3f, 0.6f, -0.8f}; /* above and in front */
-static const vec3 micro_offset = {0.3f, -0.8f, -0.5f}; /* in front and below */
+ * z toward the back), in arm lengths.
+ *
+ * The reference design put the macro pole above and in front of the avatar.
+ * With anatomical shoulder limits (joint_limits.c: the upper arm's twist is
+ * bounded) an elbow bent up and forward on a far reach needs more twist than a
+ * shoulder has, and the wrist then misses its target: over the scripted motion
+ * the reference's poles left the wrist up to 26 cm off reachable targets. A
+ * reaching arm's elbow points out, down and back, so the macro pole sits there
+ * (measured: no miss outside the turning phase). The micro pole keeps the
+ * reference's "below and in front", with the elbow out. */
+static const vec3 macro_offset = {0.5f, -0.5f, 0.5f};  /* out, below, behind */
+static const vec3 micro_offset = {0.5f, -1.0f, -0.2f}; /* out, below, a little in front */
 
 /* Signed distance to an axis-aligned box centred at the origin: < 0 inside. */
 static float

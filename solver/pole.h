@@ -14,8 +14,9 @@ typedef struct eb_pole_frame {
 } eb_pole_frame;
 
 /* The pole for `side` reaching for `wrist` (stage). Inside the box (the hand
- * near the body, between the shoulders) the micro pole (below, in front) wins;
- * outside it (the hand far out) the macro pole (above, in front). Across a band
+ * near the body, between the shoulders) the micro pole (below, a little in
+ * front) wins; outside it (the hand far out) the macro pole (out, below,
+ * behind; pole.c says why not the reference's above-and-in-front). Across a band
  * around the box wall the two are blended with a smoothstep, so the elbow never
  * jumps. `out_macro_weight` (may be NULL) gets the macro share in [0, 1]. */
 void eb_pole_target(eb_side side, const eb_pole_frame *frame, const vec3 wrist, vec3 out_pole,

@@ -62,6 +62,24 @@ eb_quat_slerp(const versor from, const versor to, float t, versor out_q)
 	glm_quat_normalize(out_q);
 }
 
+/* The rotation taking unit vector a to unit vector b. cglm 0.8.8's
+ * glm_quat_from_vecs returns the identity for angles below ~0.3° (its epsilon
+ * is 1e-5 on the cosine), which shows up as millimetres at the end of a bone;
+ * this keeps small angles and uses cglm only for the opposite case. */
+static inline void
+eb_quat_from_unit_vecs(const vec3 a, const vec3 b, versor out_q)
+{
+	float w = 1.0f + glm_vec3_dot((float *)a, (float *)b);
+	if (w < 1e-6f) {
+		glm_quat_from_vecs((float *)a, (float *)b, out_q);
+		return;
+	}
+	vec3 axis;
+	glm_vec3_cross((float *)a, (float *)b, axis);
+	glm_quat_init(out_q, axis[0], axis[1], axis[2], w);
+	glm_quat_normalize(out_q);
+}
+
 /* Yaw about +Y (0 = facing -Z) of a rotation R_y(yaw). */
 static inline void
 eb_quat_yaw(float yaw, versor out_q)

@@ -3,12 +3,17 @@
 assert(cmocka_dep.found(), 'the tests need libcmocka-dev (tests/run installs it)')
 
 # --- solver [solver area]
-foreach t : ['skeleton', 'avatar']
+foreach t : ['skeleton', 'parts', 'avatar']
   test('solver_' + t,
     executable('test_solver_' + t, 'solver/test_' + t + '.c',
       dependencies: [solver_dep, embody_motion_dep, cmocka_dep]),
     suite: 'solver', timeout: 120)
 endforeach
+test('solver_step_allocations',
+  executable('test_solver_step_allocations', 'solver/test_step_allocations.c',
+    dependencies: [solver_dep, embody_motion_dep, cmocka_dep],
+    link_args: ['-Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free']),
+  suite: 'solver')
 
 # --- forward estimators [forward area]
 test('forward', executable('test_forward', 'forward/test_forward.c',
@@ -61,6 +66,9 @@ foreach t : ['two_bone']
 endforeach
 
 # --- trace, replay runtime, client [replay area]
+test('replay_trace', executable('test_replay_trace', 'replay/test_trace.c',
+    dependencies: [embody_trace_dep, cmocka_dep]),
+  suite: 'replay')
 
 # --- bvh2trace [bvh area]
 
