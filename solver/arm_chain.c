@@ -122,7 +122,7 @@ void eb_arm_pole_direction(const eb_arm_goal *goal, vec3 u, vec3 hinge_hint, vec
 
 void eb_arm_chain_swivel_to_pole(const eb_arm_goal *goal, eb_arm_chain *chain)
 {
-	vec3 elbow, wrist, axis, e, p, cross, hinge, bone, n, want;
+	vec3 elbow, wrist, axis, e, e_perp, p, cross, hinge, bone, n, want;
 	versor turn, turned;
 	float len, angle;
 
@@ -134,11 +134,11 @@ void eb_arm_chain_swivel_to_pole(const eb_arm_goal *goal, eb_arm_chain *chain)
 	glm_vec3_scale(axis, 1.0f / len, axis);
 	glm_vec3_sub(elbow, (float *)goal->shoulder, e);
 	glm_vec3_sub((float *)goal->pole, (float *)goal->shoulder, p);
-	if (perpendicular_part(e, axis, 1e-4f * goal->upper_length, e)) {
+	if (perpendicular_part(e, axis, 1e-4f * goal->upper_length, e_perp)) {
 		if (!perpendicular_part(p, axis, 1e-4f, p))
 			return;
-		glm_vec3_cross(e, p, cross);
-		angle = atan2f(glm_vec3_dot(cross, axis), glm_vec3_dot(e, p));
+		glm_vec3_cross(e_perp, p, cross);
+		angle = atan2f(glm_vec3_dot(cross, axis), glm_vec3_dot(e_perp, p));
 	} else {
 		/* straight arm: turn it about itself so that it will bend toward the pole */
 		glm_vec3_scale(e, 1.0f / goal->upper_length, bone);

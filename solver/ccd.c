@@ -84,6 +84,17 @@ int eb_ccd_solve(const eb_arm_goal *goal, const eb_arm_params *params, const eb_
 	else
 		eb_arm_chain_to_stage(goal, &(eb_arm_chain){GLM_QUAT_IDENTITY_INIT, 0.0f}, &chain);
 
+	if (glm_vec3_distance((float *)goal->wrist, (float *)goal->shoulder) >=
+	    goal->upper_length + goal->lower_length) {
+		/* out of reach (as FABRIK checks first): CCD would only creep toward
+		 * the straight arm, so straighten it and point it at the goal */
+		chain.elbow = 0.0f;
+		rotate_shoulder(goal, &chain);
+		eb_arm_chain_swivel_to_pole(goal, &chain);
+		eb_limit_shoulder(limits, goal->side, (float *)goal->torso, chain.upper);
+		iterations = 1;
+	}
+
 	while (iterations < params->max_iterations) {
 		if (distance_to_goal(goal, &chain) <= params->tolerance)
 			break;

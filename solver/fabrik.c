@@ -14,8 +14,9 @@
 #include "arm_solver_kinds.h"
 #include "joint_limits.h"
 
-/* Below this flexion the bend plane fades over to the pole's plane. */
-#define EB_FABRIK_PLANE_FADE 0.15f
+/* Below this flexion the bend plane is undefined: the pole's plane is used
+ * (the wrist then moves by at most lower_length times this). */
+#define EB_FABRIK_STRAIGHT 1e-4f
 
 static void place_at_distance(vec3 from, vec3 toward, float length, vec3 hint, vec3 out)
 {
@@ -60,8 +61,8 @@ static void swivel_point(vec3 origin, vec3 axis, vec3 pole, vec3 point)
 static void forward_pass(const eb_arm_goal *goal, const eb_joint_limits *limits, vec3 hinge_hint,
                          vec3 elbow, vec3 wrist, eb_arm_chain *out_chain)
 {
-	vec3 bone, fore, bend, u, n, pole_hinge, hinge;
-	float flex, fade;
+	vec3 bone, fore, bend, n, pole_hinge, hinge;
+	float flex;
 
 	glm_vec3_sub(elbow, (float *)goal->shoulder, bone);
 	glm_vec3_normalize(bone);
@@ -70,24 +71,15 @@ static void forward_pass(const eb_arm_goal *goal, const eb_joint_limits *limits,
 	flex = glm_vec3_angle(bone, fore);
 
 	/* the pole's hinge for an arm along this bone */
-	glm_vec3_sub(wrist, (float *)goal->shoulder, u);
-	if (glm_vec3_norm2(u) < 1e-12f)
-		glm_vec3_copy(bone, u);
-	glm_vec3_normalize(u);
 	eb_arm_pole_direction(goal, bone, hinge_hint, n);
 	glm_vec3_cross(n, bone, pole_hinge);
 	glm_vec3_normalize(pole_hinge);
 
 	glm_vec3_cross(bone, fore, bend);
-	fade = glm_clamp(flex / EB_FABRIK_PLANE_FADE, 0.0f, 1.0f);
-	if (glm_vec3_norm2(bend) > 1e-12f) {
-		glm_vec3_normalize(bend);
-		glm_vec3_lerp(pole_hinge, bend, fade, hinge);
-		if (glm_vec3_norm2(hinge) < 1e-6f)
-			glm_vec3_copy(bend, hinge);
-	} else {
+	if (flex > EB_FABRIK_STRAIGHT && glm_vec3_norm2(bend) > 1e-16f)
+		glm_vec3_copy(bend, hinge);
+	else
 		glm_vec3_copy(pole_hinge, hinge);
-	}
 	glm_vec3_normalize(hinge);
 
 	eb_arm_chain_from_axes(goal->side, bone, hinge, eb_limit_elbow(limits, flex), out_chain);
@@ -143,6 +135,9 @@ int eb_fabrik_solve(const eb_arm_goal *goal, const eb_arm_params *params, const 
 		glm_vec3_copy((float *)goal->wrist, wrist);
 		forward_pass(goal, limits, hint, elbow, wrist, &chain);
 	}
+	/* the passes settle the wrist before the elbow's plane: finish the swivel */
+	eb_arm_chain_swivel_to_pole(goal, &chain);
+	eb_limit_shoulder(limits, goal->side, (float *)goal->torso, chain.upper);
 	*out_chain = chain;
 	return iterations;
 }
