@@ -3,6 +3,7 @@
 #include "trace_fields.h"
 
 #include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -264,6 +265,14 @@ static void syntax_error(reader *r, const char *json, size_t length, const char 
 	         line, column);
 }
 
+/* Hand-written quaternions ("0.7071") are made unit; ones already unit to
+ * float precision are left bit for bit as written. */
+static void renormalise(versor q)
+{
+	if (fabsf(glm_quat_norm(q) - 1.0f) > 1e-6f)
+		glm_quat_normalize(q);
+}
+
 static bool parse_root(reader *r, const cJSON *root, ebt_trace *trace)
 {
 	if (!cJSON_IsObject(root))
@@ -292,13 +301,13 @@ static bool parse_root(reader *r, const cJSON *root, ebt_trace *trace)
 		if (!read_frame(r, frame, f) ||
 		    !ebt_frame_check(f, i, i > 0 ? f - 1 : NULL, r->err, r->err_size))
 			return false;
-		glm_quat_normalize(f->head.pose.orientation);
+		renormalise(f->head.pose.orientation);
 		for (int s = 0; s < EB_SIDE_COUNT; s++) {
-			glm_quat_normalize(f->hands[s].grip.pose.orientation);
-			glm_quat_normalize(f->hands[s].aim.pose.orientation);
+			renormalise(f->hands[s].grip.pose.orientation);
+			renormalise(f->hands[s].aim.pose.orientation);
 		}
 		for (int j = 0; j < EB_JOINT_COUNT; j++)
-			glm_quat_normalize(f->truth[j].orientation);
+			renormalise(f->truth[j].orientation);
 		trace->frame_count++;
 	}
 	return true;

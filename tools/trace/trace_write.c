@@ -22,6 +22,19 @@ static double float_number(float v)
 	return strtod(text, NULL);
 }
 
+/* A double as the shortest text that reads back as the same double (cJSON's
+ * own printing accepts a last-bit difference). */
+static bool add_double(cJSON *object, const char *key, double v)
+{
+	char text[32];
+	for (int digits = 15; digits <= 17; digits++) {
+		snprintf(text, sizeof(text), "%.*g", digits, v);
+		if (strtod(text, NULL) == v)
+			break;
+	}
+	return cJSON_AddRawToObject(object, key, text) != NULL;
+}
+
 static bool add_floats(cJSON *object, const char *key, const float *values, int count)
 {
 	cJSON *array = cJSON_AddArrayToObject(object, key);
@@ -65,7 +78,7 @@ static cJSON *frame_json(const ebt_frame *f)
 	cJSON *o = cJSON_CreateObject();
 	if (o == NULL)
 		return NULL;
-	bool ok = cJSON_AddNumberToObject(o, "time", f->time) && add_tracked(o, "head", &f->head);
+	bool ok = add_double(o, "time", f->time) && add_tracked(o, "head", &f->head);
 	for (int s = 0; ok && s < EB_SIDE_COUNT; s++) {
 		cJSON *hand = cJSON_AddObjectToObject(o, ebt_side_key[s]);
 		ok = hand != NULL && add_tracked(hand, "grip", &f->hands[s].grip) &&
@@ -98,7 +111,7 @@ static cJSON *header_json(const ebt_trace *t)
 	          cJSON_AddNumberToObject(o, "version", EBT_TRACE_VERSION) &&
 	          cJSON_AddStringToObject(o, "units", "m") &&
 	          cJSON_AddStringToObject(o, "space", "stage") &&
-	          cJSON_AddNumberToObject(o, "frame_rate", t->frame_rate) &&
+	          add_double(o, "frame_rate", t->frame_rate) &&
 	          cJSON_AddStringToObject(o, "source", t->source) &&
 	          cJSON_AddStringToObject(o, "licence", t->licence) &&
 	          (t->description == NULL || cJSON_AddStringToObject(o, "description", t->description));
