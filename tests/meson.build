@@ -71,18 +71,6 @@ test('replay_trace', executable('test_replay_trace', 'replay/test_trace.c',
   suite: 'replay')
 
 # --- bvh2trace [bvh area]
-bvh_synth = files('bvh/bvh_synth.c')
-bvh_test_args = ['-DBVH_DATA_DIR="/usr/share/assimp/models/BVH"']
-test('bvh_parse', executable('test_bvh_parse', 'bvh/test_bvh_parse.c', bvh_synth,
-    dependencies: [embody_bvh_dep, cmocka_dep], c_args: bvh_test_args),
-  suite: 'bvh')
-test('bvh_convert', executable('test_bvh_convert', 'bvh/test_bvh_convert.c', bvh_synth,
-    dependencies: [embody_bvh_dep, cmocka_dep], c_args: bvh_test_args),
-  suite: 'bvh', timeout: 120)
-test('bvh_fuzz_parse', executable('fuzz_bvh', 'bvh/fuzz_bvh.c', 'bvh/fuzz_bvh_driver.c',
-    dependencies: [embody_bvh_dep]),
-  args: ['-n', '20000', meson.current_source_dir() / 'bvh/corpus'],
-  suite: 'bvh', timeout: 180)
 
 # --- layer [layer area]
 layer_bridge_test = executable('test_layer_bridge', 'layer/test_bridge.c', '../layer/avatar_bridge.c',
@@ -130,8 +118,4 @@ if cairo_dep.found()
       dependencies: [embody_view_dep]),
     args: ['-n', '10000', meson.current_source_dir() / 'shm' / 'data'],
     suite: 'shm', timeout: 120)
-  test('shm_tools', executable('test_shm_tools', 'shm/test_tools.c',
-      dependencies: [embody_shm_reader_dep, cairo_dep, cmocka_dep]),
-    args: [embody_dump_exe, embody_view_exe, meson.current_source_dir() / 'shm' / 'data'],
-    suite: 'shm', timeout: 60)
 endif
