@@ -69,6 +69,11 @@ endforeach
 test('replay_trace', executable('test_replay_trace', 'replay/test_trace.c',
     dependencies: [embody_trace_dep, cmocka_dep]),
   suite: 'replay')
+test('replay_fuzz_trace',
+  executable('fuzz_trace', 'replay/fuzz_trace.c', 'replay/fuzz_trace_main.c',
+    dependencies: [embody_trace_dep]),
+  args: ['-n', '20000', meson.current_source_dir() / 'replay/trace_corpus'],
+  suite: 'replay', timeout: 120)
 
 # --- bvh2trace [bvh area]
 
