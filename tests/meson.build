@@ -50,6 +50,10 @@ test('calibration_profile',
   executable('test_calibration_profile', 'calibration/test_profile.c',
     dependencies: [embody_config_dep, cmocka_dep]),
   suite: 'calibration')
+test('calibration_mocap',
+  executable('test_calibration_mocap', 'calibration/test_calibration_mocap.c',
+    dependencies: [embody_bvh_dep, solver_dep, cmocka_dep]),
+  suite: 'calibration')
 test('calibration_fuzz_profile',
   executable('fuzz_profile', 'calibration/fuzz_profile.c', 'calibration/fuzz_driver.c',
     dependencies: [embody_config_dep]),
@@ -76,6 +80,18 @@ test('replay_fuzz_trace',
   suite: 'replay', timeout: 120)
 
 # --- bvh2trace [bvh area]
+bvh_synth = files('bvh/bvh_synth.c')
+bvh_test_args = ['-DBVH_DATA_DIR="/usr/share/assimp/models/BVH"']
+test('bvh_parse', executable('test_bvh_parse', 'bvh/test_bvh_parse.c', bvh_synth,
+    dependencies: [embody_bvh_dep, cmocka_dep], c_args: bvh_test_args),
+  suite: 'bvh')
+test('bvh_convert', executable('test_bvh_convert', 'bvh/test_bvh_convert.c', bvh_synth,
+    dependencies: [embody_bvh_dep, cmocka_dep], c_args: bvh_test_args),
+  suite: 'bvh', timeout: 120)
+test('bvh_fuzz_parse', executable('fuzz_bvh', 'bvh/fuzz_bvh.c', 'bvh/fuzz_bvh_driver.c',
+    dependencies: [embody_bvh_dep]),
+  args: ['-n', '20000', meson.current_source_dir() / 'bvh/corpus'],
+  suite: 'bvh', timeout: 180)
 
 # --- layer [layer area]
 layer_bridge_test = executable('test_layer_bridge', 'layer/test_bridge.c', '../layer/avatar_bridge.c',
@@ -92,6 +108,13 @@ test('layer_negotiate', executable('test_layer_negotiate', 'layer/test_negotiate
     dependencies: [layer_internal_dep, cmocka_dep, dl_dep]),
   args: [embody_layer.full_path()], depends: [embody_layer],
   suite: 'layer')
+test('layer_stack', executable('test_layer_stack', 'layer/test_stack.c', 'layer/stack_app.c',
+    include_directories: layer_inc,
+    dependencies: [embody_trace_dep, solver_dep, openxr_loader_dep, cmocka_dep, m_dep]),
+  args: [meson.project_build_root() / 'tools' / 'replay-runtime' / 'embody_replay_runtime.json',
+    meson.project_build_root() / 'manifest', layer_implicit_manifest],
+  depends: [embody_layer, replay_runtime],
+  suite: 'layer', timeout: 300, is_parallel: false)
 if add_languages('cpp', required: false, native: false)
   test('layer_header_cpp', executable('test_layer_header_cpp', 'layer/header_cpp.cpp',
       include_directories: layer_inc, dependencies: [openxr_headers_dep]),
@@ -123,4 +146,8 @@ if cairo_dep.found()
       dependencies: [embody_view_dep]),
     args: ['-n', '10000', meson.current_source_dir() / 'shm' / 'data'],
     suite: 'shm', timeout: 120)
+  test('shm_tools', executable('test_shm_tools', 'shm/test_tools.c',
+      dependencies: [embody_shm_reader_dep, cairo_dep, cmocka_dep]),
+    args: [embody_dump_exe, embody_view_exe, meson.current_source_dir() / 'shm' / 'data'],
+    suite: 'shm', timeout: 60)
 endif

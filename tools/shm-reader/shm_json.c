@@ -25,7 +25,7 @@ const char *ebt_calibration_state_name(uint32_t state)
 static double shortest(float value)
 {
 	char text[32];
-	for (int digits = 6; digits < 9; digits++) {
+	for (int digits = 6; digits <= 9; digits++) {
 		snprintf(text, sizeof(text), "%.*g", digits, (double)value);
 		if (strtof(text, NULL) == value)
 			break;
