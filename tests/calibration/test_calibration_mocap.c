@@ -1,0 +1,153 @@
+/* Calibration on motion capture: the CMU and Boxing clips Debian ships
+ * (assimp-testmodels; 01_03 has the same skeleton as 01_01), converted by bvh2trace's converter with its synthetic
+ * T-pose calibration segment, driven through the avatar as the layer would.
+ * The T-pose of a real skeleton (not built from our own proportions) must be
+ * accepted, and the fitted avatar must sit closer to the true joints. */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <string.h>
+#include <unistd.h>
+
+#include <cmocka.h>
+
+#include <cglm/cglm.h>
+
+#include "bvh_to_trace.h"
+#include "embody/avatar.h"
+
+#define BVH_FOLDER "/usr/share/assimp/models/BVH/"
+
+typedef struct joint_errors {
+	float mean;     /* over every joint the truth has */
+	float ends;     /* worst of head and hands: where the user sees them */
+	float wrist_to_wrist; /* of the truth */
+} joint_errors;
+
+static joint_errors measure(const eb_avatar *avatar, const ebt_frame *frame)
+{
+	const eb_joint_state *joints = eb_avatar_joints(avatar);
+	joint_errors e = {0};
+	int n = 0;
+	for (int j = 0; j < EB_JOINT_COUNT; j++) {
+		if (!(frame->truth_mask & (1u << j)))
+			continue;
+		float d = glm_vec3_distance((float *)joints[j].pose.position,
+		                            (float *)frame->truth[j].position);
+		e.mean += d;
+		n++;
+		if (j == EB_JOINT_HEAD || j == EB_JOINT_LEFT_HAND || j == EB_JOINT_RIGHT_HAND)
+			e.ends = fmaxf(e.ends, d);
+	}
+	e.wrist_to_wrist = glm_vec3_distance((float *)frame->truth[EB_JOINT_LEFT_HAND].position,
+	                                     (float *)frame->truth[EB_JOINT_RIGHT_HAND].position);
+	e.mean /= n > 0 ? (float)n : 1.0f;
+	return e;
+}
+
+static void input_from_frame(const ebt_frame *f, eb_input *out)
+{
+	memset(out, 0, sizeof(*out));
+	out->head = f->head.pose;
+	out->head_valid = f->head.valid;
+	for (int s = 0; s < EB_SIDE_COUNT; s++) {
+		out->grip[s] = f->hands[s].grip.pose;
+		out->grip_valid[s] = f->hands[s].grip.valid;
+	}
+	out->buttons[EB_BUTTON_RIGHT_A] = f->hands[EB_SIDE_RIGHT].buttons.primary;
+	out->buttons[EB_BUTTON_RIGHT_B] = f->hands[EB_SIDE_RIGHT].buttons.secondary;
+}
+
+static void calibrate_on(const char *name)
+{
+	char path[256], err[BVH_ERR_SIZE + 64];
+	snprintf(path, sizeof(path), BVH_FOLDER "%s", name);
+	bvh_file file;
+	if (!bvh_load(path, &file, err, sizeof(err)))
+		fail_msg("%s", err);
+	bvh_convert_options options;
+	bvh_convert_options_init_default(&options);
+	options.duration = 0.5;
+	ebt_trace trace;
+	bvh_conversion info;
+	bool converted = bvh_to_trace(&file, NULL, &options, &trace, &info, err, sizeof(err));
+	bvh_file_fini(&file);
+	if (!converted)
+		fail_msg("%s: %s", name, err);
+
+	eb_config config;
+	eb_config_init_default(&config);
+	eb_avatar *avatar = eb_avatar_create(&config, NULL);
+	assert_non_null(avatar);
+	joint_errors before = {0}, after = {0};
+	bool seen_before = false, seen_after = false;
+	for (size_t i = 0; i < trace.frame_count; i++) {
+		const ebt_frame *f = &trace.frames[i];
+		eb_input input;
+		input_from_frame(f, &input);
+		float dt = i ? (float)(f->time - trace.frames[i - 1].time) : 0.0f;
+		eb_avatar_step(avatar, &input, dt);
+		if (!seen_before && f->time >= BVH_CALIBRATION_PRESS_ADVANCE - 0.05) {
+			before = measure(avatar, f);
+			seen_before = true;
+		}
+		if (!seen_after && f->time >= BVH_CALIBRATION_HOLD_END - 0.05) {
+			after = measure(avatar, f);
+			seen_after = true;
+		}
+	}
+	eb_calibration_event e, complete = {0};
+	bool completed = false;
+	while (eb_avatar_poll_calibration_event(avatar, &e)) {
+		assert_int_not_equal(e.state, EB_CALIBRATION_FAILED);
+		if (e.state == EB_CALIBRATION_COMPLETE) {
+			complete = e;
+			completed = true;
+		}
+	}
+	assert_true(completed);
+	assert_true(seen_before && seen_after);
+	const eb_skeleton *skeleton = eb_avatar_skeleton(avatar);
+	float fitted_wrists = glm_vec3_distance((float *)skeleton->rest[EB_JOINT_LEFT_HAND].position,
+	                                        (float *)skeleton->rest[EB_JOINT_RIGHT_HAND].position);
+	printf("# %s: converter says height %.3f m, span %.3f m (BVH end sites); fitted %.3f m, "
+	       "%.3f m%s; wrist to wrist %.3f m, fitted skeleton %.3f m; mean joint error "
+	       "%.1f -> %.1f cm; head and hands %.1f cm after\n",
+	       name, info.height, info.arm_span, complete.body.height, complete.body.arm_span,
+	       complete.seated ? " (seated)" : "", after.wrist_to_wrist, fitted_wrists,
+	       100.0f * before.mean, 100.0f * after.mean, 100.0f * after.ends);
+	assert_false(complete.seated);
+	assert_float_equal(fitted_wrists, after.wrist_to_wrist, 0.01f);
+	assert_true(fabs(complete.body.height - info.height) < 0.06 * info.height);
+	assert_true(after.mean < before.mean);
+	assert_true(after.ends < 0.015f);
+	eb_avatar_destroy(avatar);
+	ebt_trace_fini(&trace);
+}
+
+static void cmu_01_01(void **state)
+{
+	(void)state;
+	calibrate_on("01_01.bvh");
+}
+
+static void boxing_toes(void **state)
+{
+	(void)state;
+	calibrate_on("Boxing_Toes.bvh");
+}
+
+int main(void)
+{
+	if (access(BVH_FOLDER "01_01.bvh", R_OK) != 0) {
+		printf("# skipped: " BVH_FOLDER " is missing (install assimp-testmodels; tests/run does)\n");
+		return 77;
+	}
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(cmu_01_01),
+		cmocka_unit_test(boxing_toes),
+	};
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}
