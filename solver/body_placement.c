@@ -9,10 +9,11 @@
 #define EB_NECK_TWIST_SHARE 0.5f
 #define EB_MAX_SHIFT_OF_UPPER_SPINE 0.8f
 
+/* Into [-pi, pi]. */
 static float
 wrap_angle(float a)
 {
-	return atan2f(sinf(a), cosf(a));
+	return remainderf(a, 2.0f * GLM_PIf);
 }
 
 float

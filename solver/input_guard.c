@@ -66,8 +66,11 @@ eb_guard_input(const eb_input *input, eb_input *out_input)
 void
 eb_arm_guard_init(eb_arm_guard *guard)
 {
+	eb_pose_identity(&guard->P_stage_goal);
+	eb_pose_identity(&guard->P_stage_body);
 	eb_pose_identity(&guard->P_body_goal);
 	guard->has_good = false;
+	guard->holding = false;
 	guard->lost_seconds = 0.0f;
 }
 
@@ -86,13 +89,19 @@ eb_arm_guard_step(eb_arm_guard *guard, bool tracked, const eb_pose *P_stage_goal
                   eb_pose *out_goal)
 {
 	if (tracked) {
-		eb_pose P_body_stage;
-		eb_pose_invert(P_stage_body, &P_body_stage);
-		eb_pose_compose(&P_body_stage, P_stage_goal, &guard->P_body_goal);
+		guard->P_stage_goal = *P_stage_goal;
+		guard->P_stage_body = *P_stage_body;
 		guard->has_good = true;
+		guard->holding = false;
 		guard->lost_seconds = 0.0f;
 		*out_goal = *P_stage_goal;
 		return;
+	}
+	if (!guard->holding) {
+		eb_pose P_body_stage;
+		eb_pose_invert(&guard->P_stage_body, &P_body_stage);
+		eb_pose_compose(&P_body_stage, &guard->P_stage_goal, &guard->P_body_goal);
+		guard->holding = true;
 	}
 	guard->lost_seconds += dt;
 	if (guard->lost_seconds > 2.0f * (EB_GUARD_HOLD_SECONDS + EB_GUARD_RELAX_SECONDS))

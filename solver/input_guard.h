@@ -27,8 +27,11 @@ void eb_guard_input(const eb_input *input, eb_input *out_input);
 /* A wrist goal held across tracking loss, stored in the body frame (the
  * shoulder's position, the body's orientation), so a held arm moves with the body. */
 typedef struct eb_arm_guard {
-	eb_pose P_body_goal; /* last good goal (orientation = hand), body frame */
+	eb_pose P_stage_goal; /* last good goal (orientation = hand) ... */
+	eb_pose P_stage_body; /* ... and the body frame it was seen in */
+	eb_pose P_body_goal;  /* the two combined, once tracking is lost */
 	bool has_good;
+	bool holding;         /* P_body_goal is up to date */
 	float lost_seconds;
 } eb_arm_guard;
 

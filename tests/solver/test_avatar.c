@@ -552,6 +552,18 @@ test_flags_before_any_head(void **state)
 	eb_avatar_destroy(a);
 }
 
+/* The wrist relative to its shoulder, in the body's yaw frame. */
+static void
+body_local_wrist(const eb_avatar *a, eb_side side, vec3 out)
+{
+	const eb_joint_state *j = eb_avatar_joints(a);
+	eb_joint sj = side == EB_SIDE_LEFT ? EB_JOINT_LEFT_UPPER_ARM : EB_JOINT_RIGHT_UPPER_ARM;
+	versor inv;
+	eb_quat_yaw(-eb_avatar_body_yaw(a), inv);
+	glm_vec3_sub((float *)j[sj + 2].pose.position, (float *)j[sj].pose.position, out);
+	glm_quat_rotatev(inv, out, out);
+}
+
 static void
 test_lost_arm_holds_then_relaxes_to_rest(void **state)
 {
@@ -572,13 +584,19 @@ test_lost_arm_holds_then_relaxes_to_rest(void **state)
 	/* The controller drops out, and its reported pose goes wild. */
 	in.grip_valid[EB_SIDE_RIGHT] = false;
 	in.grip[EB_SIDE_RIGHT].position[1] = -40.0f;
+	vec3 held;
+	body_local_wrist(a, EB_SIDE_RIGHT, held);
 	eb_avatar_step(a, &in, 1.0f / 90.0f);
-	assert_true(tu_distance(j[EB_JOINT_RIGHT_HAND].pose.position, reach) < 0.005f);
+	/* Held where it was, relative to the body (which may still turn). */
+	vec3 now;
+	body_local_wrist(a, EB_SIDE_RIGHT, now);
+	assert_true(tu_distance(now, held) < 0.001f);
 	assert_int_equal(j[EB_JOINT_RIGHT_HAND].flags, EB_JOINT_ORIENTATION_VALID | EB_JOINT_POSITION_VALID);
 	assert_int_equal(j[EB_JOINT_LEFT_HAND].flags, 0xf);
 	for (int f = 0; f < 18; f++) /* 0.2 s: still holding */
 		eb_avatar_step(a, &in, 1.0f / 90.0f);
-	assert_true(tu_distance(j[EB_JOINT_RIGHT_HAND].pose.position, reach) < 0.005f);
+	body_local_wrist(a, EB_SIDE_RIGHT, now);
+	assert_true(tu_distance(now, held) < 0.001f);
 
 	float len = arm_length(a, EB_SIDE_RIGHT);
 	float prev = j[EB_JOINT_RIGHT_HAND].pose.position[1];
