@@ -3,6 +3,7 @@
 #include "avatar_bridge.h"
 #include "hooks.h"
 #include "log.h"
+#include "profile.h"
 
 /* Longest step the solver is given: a stall must not fling smoothing state. */
 #define EBL_MAX_STEP_SECONDS 0.25f
@@ -15,7 +16,17 @@ void ebl_avatar_start(ebl_session *session)
 	config.calibration.cancel_button = EB_BUTTON_RIGHT_B;
 	ebl_config_apply(&session->instance->config, &config);
 	session->calibration = config.calibration;
-	session->avatar = eb_avatar_create(&config, NULL);
+
+	ebl_profile profile;
+	char path[1024], err[256] = "";
+	ebl_profile_result loaded = EBL_PROFILE_MISSING;
+	if (ebl_profile_default_path(path, sizeof(path)))
+		loaded = ebl_profile_load(path, &profile, err, sizeof(err));
+	if (loaded == EBL_PROFILE_OK)
+		EBL_INFO("profile %s: height %.2f m, arm span %.2f m", path, profile.body.height, profile.body.arm_span);
+	else if (loaded != EBL_PROFILE_MISSING)
+		EBL_WARN("profile: %s", err);
+	session->avatar = eb_avatar_create(&config, loaded == EBL_PROFILE_OK ? &profile.body : NULL);
 	if (!session->avatar)
 		EBL_ERROR("cannot create the avatar solver (out of memory?); avatar inactive for this session");
 }
@@ -47,8 +58,10 @@ void ebl_avatar_collect_events(ebl_session *session)
 {
 	eb_calibration_event event;
 	while (eb_avatar_poll_calibration_event(session->avatar, &event)) {
-		if (event.state == EB_CALIBRATION_COMPLETE)
+		if (event.state == EB_CALIBRATION_COMPLETE) {
 			session->profile_dirty = true;
+			session->profile_seated = event.seated;
+		}
 		ebl_session_push_event(session, &event);
 	}
 }

@@ -202,9 +202,9 @@ static void parse_body(const char *origin, const cJSON *item, ebl_config *config
 			EBL_WARN("%s: unknown key body.%s ignored", origin, field->string);
 			continue;
 		}
-		if (!number_in(field, 0.5, 2.8, out)) {
+		if (!number_in(field, 0.5, 3.0, out)) {
 			*out = 0.0f;
-			EBL_WARN("%s: body.%s must be metres in [0.5, 2.8]; not overridden", origin, field->string);
+			EBL_WARN("%s: body.%s must be metres in [0.5, 3.0]; not overridden", origin, field->string);
 		}
 	}
 }

@@ -201,7 +201,7 @@ XrResult XRAPI_CALL ebl_xrGetAvatarSkeletonEMBODYX(XrAvatarTrackerEMBODYX tracke
 
 static bool body_value_ok(float value)
 {
-	return isfinite(value) && (value == 0.0f || (value >= 0.5f && value <= 2.8f));
+	return isfinite(value) && (value == 0.0f || (value >= 0.5f && value <= 3.0f));
 }
 
 XrResult XRAPI_CALL ebl_xrRequestAvatarCalibrationEMBODYX(XrAvatarTrackerEMBODYX tracker,
@@ -224,16 +224,9 @@ XrResult XRAPI_CALL ebl_xrRequestAvatarCalibrationEMBODYX(XrAvatarTrackerEMBODYX
 				body.height = request->height;
 			if (request->armSpan > 0.0f)
 				body.arm_span = request->armSpan;
+			/* The solver emits the OVERRIDE event when the body changes. */
 			eb_avatar_set_body(session->avatar, &body);
 			ebl_avatar_collect_events(session);
-			eb_calibration_state state = eb_avatar_calibration_state(session->avatar);
-			eb_calibration_event event = {
-				.state = state,
-				.previous = state,
-				.reason = EB_CALIBRATION_REASON_OVERRIDE,
-				.body = eb_avatar_body(session->avatar),
-			};
-			ebl_session_push_event(session, &event);
 			session->profile_dirty = true;
 		} else {
 			eb_avatar_calibration_command(session->avatar, (eb_calibration_command)request->command);

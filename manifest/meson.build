@@ -6,13 +6,16 @@ layer_library_name = 'libXrApiLayer_embody.so'
 manifest_installed_library = get_option('prefix') / get_option('libdir') / layer_library_name
 manifest_build_library = meson.project_build_root() / 'layer' / layer_library_name
 manifest_api_layers_dir = get_option('datadir') / 'openxr' / '1' / 'api_layers'
-foreach kind : ['', '_implicit']
-  template = 'XrApiLayer_embody' + kind + '.json.in'
-  configure_file(input: template, output: 'XrApiLayer_embody' + kind + '.json',
-    configuration: {'LIBRARY_PATH': manifest_build_library, 'IMPLEMENTATION_VERSION': '1'})
-  installed = configure_file(input: template, output: 'XrApiLayer_embody' + kind + '.installed.json',
+# The loader reads every *.json of XR_API_LAYER_PATH as an explicit manifest, so
+# the implicit one lives in build/manifest/implicit/ and the to-be-installed
+# ones do not end in .json.
+configure_file(input: 'XrApiLayer_embody.json.in', output: 'XrApiLayer_embody.json',
+  configuration: {'LIBRARY_PATH': manifest_build_library, 'IMPLEMENTATION_VERSION': '1'})
+subdir('implicit')
+foreach kind : ['explicit', 'implicit']
+  template = kind == 'explicit' ? 'XrApiLayer_embody.json.in' : 'XrApiLayer_embody_implicit.json.in'
+  installed = configure_file(input: template, output: 'XrApiLayer_embody.' + kind + '.installed',
     configuration: {'LIBRARY_PATH': manifest_installed_library, 'IMPLEMENTATION_VERSION': '1'})
-  install_data(installed,
-    install_dir: manifest_api_layers_dir / (kind == '' ? 'explicit.d' : 'implicit.d'),
+  install_data(installed, install_dir: manifest_api_layers_dir / (kind + '.d'),
     rename: 'XrApiLayer_embody.json')
 endforeach

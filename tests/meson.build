@@ -19,6 +19,10 @@ test('solver_step_allocations',
 test('forward', executable('test_forward', 'forward/test_forward.c',
     dependencies: [solver_dep, cmocka_dep]),
   suite: 'forward')
+test('forward_mocap', executable('test_forward_mocap', 'forward/test_forward_mocap.c',
+    dependencies: [solver_dep, embody_bvh_dep, cmocka_dep],
+    c_args: ['-DBVH_DATA_DIR="/usr/share/assimp/models/BVH"']),
+  suite: 'forward', timeout: 120)
 
 # monado-feed against a fake remote hub (no Monado needed) [forward area]
 test('monado_feed', executable('test_monado_feed',
