@@ -198,9 +198,12 @@ static bool capture_step(eb_calibration *c, const eb_input *input,
 {
 	eb_tpose sample;
 	if (!sample_from_input(input, wrist, wrist_valid, &sample)) {
-		set_state(c, EB_CALIBRATION_FAILED, EB_CALIBRATION_REASON_TRACKING_LOST);
+		c->capture.lost_seconds += dt;
+		if (c->capture.lost_seconds > EB_CAPTURE_LOST_GRACE_SECONDS)
+			set_state(c, EB_CALIBRATION_FAILED, EB_CALIBRATION_REASON_TRACKING_LOST);
 		return false;
 	}
+	c->capture.lost_seconds = 0.0f;
 	eb_calibration_capture_add(&c->capture, &sample, dt);
 	if (!eb_calibration_capture_done(&c->capture, c->config.capture_seconds))
 		return false;

@@ -10,6 +10,8 @@
 /* A sample further than this from the first stable sample restarts the average. */
 #define EB_CAPTURE_HEAD_STILL 0.03f
 #define EB_CAPTURE_WRIST_STILL 0.05f
+/* A tracking gap longer than this fails the capture; shorter ones are skipped. */
+#define EB_CAPTURE_LOST_GRACE_SECONDS 0.15f
 /* A frame counts for at most this long, so one hitch cannot finish a capture. */
 #define EB_CAPTURE_MAX_FRAME_SECONDS 0.25f
 

@@ -29,6 +29,7 @@ typedef struct eb_calibration_capture {
 	versor head_orientation; /* of the latest stable sample */
 	int samples;
 	float stable_seconds;
+	float lost_seconds; /* of the current tracking gap */
 } eb_calibration_capture;
 
 typedef struct eb_calibration {

@@ -590,9 +590,51 @@ static void hostile_steps_are_tolerated(void **state)
 	assert_false(eb_calibration_step(&r.cal, &r.frame.input, (const vec3 *)r.frame.wrist,
 	                                 r.frame.wrist_valid, 10.0f, &body));
 	assert_int_equal(eb_calibration_get_state(&r.cal), EB_CALIBRATION_CAPTURING);
-	assert_false(eb_calibration_step(&r.cal, NULL, NULL, NULL, DT, &body));
+	for (int i = 0; i < 20; i++) /* no input at all for 0.2 s */
+		assert_false(eb_calibration_step(&r.cal, NULL, NULL, NULL, 0.01f, &body));
 	expect_event(&r, EB_CALIBRATION_FAILED, EB_CALIBRATION_CAPTURING,
 	             EB_CALIBRATION_REASON_TRACKING_LOST);
+}
+
+static void brief_tracking_gaps_are_skipped(void **state)
+{
+	(void)state;
+	rig r;
+	eb_body user = {1.68f, 1.7f};
+	rig_init(&r, &user);
+	to_capturing(&r);
+	drain(&r);
+	/* A controller drops out for 0.1 s and comes back with a wild position
+	 * while invalid: the gap is skipped, not averaged, not fatal. */
+	ebt_frame good = r.frame;
+	r.frame.wrist_valid[EB_SIDE_LEFT] = false;
+	r.frame.wrist[EB_SIDE_LEFT][1] = -30.0f;
+	run(&r, 0.1f);
+	assert_int_equal(eb_calibration_get_state(&r.cal), EB_CALIBRATION_CAPTURING);
+	r.frame = good;
+	double back_at = r.time;
+	while (r.fits == 0 && r.time < back_at + 2.0)
+		step(&r, DT);
+	assert_int_equal(r.fits, 1);
+	assert_true(r.time - back_at < 0.5); /* the 0.2 s held before the gap still count */
+	assert_float_equal(r.fitted.height, user.height, 0.01f);
+	assert_float_equal(r.fitted.arm_span, user.arm_span, 0.01f);
+
+	/* Two short gaps in a row are two gaps, but a long one fails. */
+	press(&r, EB_BUTTON_RIGHT_A);
+	to_capturing(&r);
+	drain(&r);
+	r.frame.input.head_valid = false;
+	run(&r, 0.1f);
+	r.frame.input.head_valid = true;
+	step(&r, DT);
+	r.frame.input.head_valid = false;
+	run(&r, 0.1f);
+	assert_int_equal(eb_calibration_get_state(&r.cal), EB_CALIBRATION_CAPTURING);
+	run(&r, 0.1f);
+	expect_event(&r, EB_CALIBRATION_FAILED, EB_CALIBRATION_CAPTURING,
+	             EB_CALIBRATION_REASON_TRACKING_LOST);
+	assert_int_equal(r.fits, 1);
 }
 
 static void init_takes_the_given_body(void **state)
@@ -628,6 +670,7 @@ int main(void)
 		cmocka_unit_test(event_overflow_keeps_the_newest),
 		cmocka_unit_test(buttons_are_configurable),
 		cmocka_unit_test(hostile_steps_are_tolerated),
+		cmocka_unit_test(brief_tracking_gaps_are_skipped),
 		cmocka_unit_test(init_takes_the_given_body),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
