@@ -82,6 +82,16 @@ test('replay_fuzz_trace',
     dependencies: [embody_trace_dep]),
   args: ['-n', '20000', meson.current_source_dir() / 'replay/trace_corpus'],
   suite: 'replay', timeout: 120)
+replay_env = environment()
+replay_env.set('XR_RUNTIME_JSON',
+  meson.project_build_root() / 'tools/replay-runtime/embody_replay_runtime.json')
+replay_env.set('XR_ENABLE_API_LAYERS', '')
+replay_make_trace = files('replay/make_trace.c')
+test('replay_runtime', executable('test_replay_runtime', 'replay/test_runtime.c',
+    replay_make_trace,
+    dependencies: [embody_trace_dep, openxr_loader_dep, cglm_dep, cmocka_dep]),
+  env: replay_env, depends: replay_runtime,
+  suite: 'replay', timeout: 60)
 
 # --- bvh2trace [bvh area]
 bvh_synth = files('bvh/bvh_synth.c')

@@ -1,8 +1,8 @@
 /* Session lifecycle and the frame loop, and how trace time maps to XrTime:
  * the trace's first frame is at XrTime t0 (CLOCK_MONOTONIC when the session
  * is created) and trace time runs at one second per 1e9 XrTime units. The
- * n-th xrWaitFrame (n = 0, 1, ...) predicts display time t0 + n * period,
- * period = 1 / frame_rate; in fast mode it returns at once, otherwise it
+ * n-th xrWaitFrame (n = 0, 1, ...) predicts display time t0 + n / frame_rate
+ * (rounded to the nanosecond); in fast mode it returns at once, otherwise it
  * sleeps until one period before that display time. */
 #include "runtime.h"
 
@@ -42,7 +42,19 @@ void ebr_session_sample(const ebr_session *session, XrTime time, ebt_frame *out_
 		if (relative < 0.0)
 			relative += length;
 	}
-	ebt_trace_sample(trace, trace->frames[0].time + relative, out_frame);
+	double t = trace->frames[0].time + relative;
+	/* XrTime counts whole nanoseconds: a time within 1 us of a frame is that frame */
+	size_t i = ebt_trace_frame_at(trace, t + 1e-6);
+	if (fabs(trace->frames[i].time - t) < 1e-6)
+		t = trace->frames[i].time;
+	ebt_trace_sample(trace, t, out_frame);
+}
+
+/* The display time of frame n: t0 + n / frame_rate, rounded to the nanosecond
+ * per frame (not accumulated), so it never drifts from the trace. */
+static XrTime frame_time(const ebr_session *s, int64_t n)
+{
+	return s->t0 + (XrTime)llround((double)n * 1e9 / s->instance->trace.frame_rate);
 }
 
 static XrResult create_session(XrInstance instance, const XrSessionCreateInfo *info,
@@ -201,13 +213,13 @@ static XrResult XRAPI_CALL ebr_xrWaitFrame(XrSession session, const XrFrameWaitI
 	int64_t n = s->frames_waited;
 	bool fast = s->instance->fast;
 	if (!fast) {
-		/* the next display time still ahead of now, never the same twice */
-		XrTime ahead = ebr_now() - s->t0 + s->period;
-		int64_t due = ahead > 0 ? (ahead + s->period - 1) / s->period : 0;
+		/* the next display time at least a period ahead of now, never the same twice */
+		double ahead = (double)(ebr_now() - s->t0 + s->period);
+		int64_t due = (int64_t)ceil(ahead * 1e-9 * s->instance->trace.frame_rate);
 		if (due > n)
 			n = due;
 	}
-	XrTime display = s->t0 + n * s->period;
+	XrTime display = frame_time(s, n);
 	XrTime period = s->period;
 	s->frames_waited = n + 1;
 	s->last_display = display;
