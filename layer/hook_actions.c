@@ -10,6 +10,7 @@
 
 #include "hooks.h"
 #include "log.h"
+#include "shm_session.h"
 
 /* The most action sets one application xrSyncActions may name for us to join it
  * without allocating; beyond that we stay out of that sync. */
@@ -305,6 +306,7 @@ XrResult XRAPI_CALL ebl_xrSyncActions(XrSession session, const XrActionsSyncInfo
 		return next(session, info);
 	}
 	read_buttons(record, result);
+	ebl_shm_session_after_sync(record);
 	return result;
 }
 

@@ -2,6 +2,7 @@
  * input fallbacks; xrEndFrame is where the newest avatar pose is published. */
 #include "hooks.h"
 #include "log.h"
+#include "shm_session.h"
 
 XrResult XRAPI_CALL ebl_xrWaitFrame(XrSession session, const XrFrameWaitInfo *info, XrFrameState *state)
 {
@@ -28,7 +29,7 @@ static void ebl_publish_frame(ebl_session *session, XrTime time)
 	if (pthread_mutex_trylock(&session->lock) != 0)
 		return;
 	ebl_avatar_update(session, time);
-	/* SHM: publish eb_avatar_joints(session->avatar) here. */
+	ebl_shm_session_end_frame(session);
 	pthread_mutex_unlock(&session->lock);
 }
 

@@ -1,6 +1,7 @@
 /* Session bookkeeping: our reference spaces and the avatar live as long as the session. */
 #include "hooks.h"
 #include "log.h"
+#include "shm_session.h"
 
 static XrSpace create_reference_space(ebl_session *session, XrReferenceSpaceType type)
 {
@@ -40,11 +41,13 @@ XrResult XRAPI_CALL ebl_xrCreateSession(XrInstance instance, const XrSessionCrea
 		EBL_WARN("cannot create the VIEW or STAGE/LOCAL reference space; avatar inactive");
 	else
 		ebl_avatar_start(s);
+	ebl_shm_session_begin(s);
 	return result;
 }
 
 void ebl_session_release(ebl_session *session)
 {
+	ebl_shm_session_end(session);
 	ebl_trackers_release(session);
 	PFN_xrDestroySpace destroy = session->instance->next.DestroySpace;
 	XrSpace spaces[] = {session->view_space, session->stage_space, session->grip_space[EB_SIDE_LEFT],

@@ -46,6 +46,7 @@ layer_sources = files(
   'instance.c',
   'negotiate.c',
   'session.c',
+  'shm_session.c',
 )
 layer_version_script = meson.current_source_dir() / 'layer.version'
 layer_deps = [embody_config_dep, layer_shm_dep, solver_dep, openxr_headers_dep, cjson_dep,
