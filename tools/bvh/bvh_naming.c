@@ -123,7 +123,7 @@ static int find_first(const bvh_file *file, const char *const *names, int above,
 	return -1;
 }
 
-/* The arms by the first preset whose names all exist, in order along each arm. */
+/* The arms by the first preset whose names all exist (their order is checked later). */
 static bool find_arms(const bvh_file *file, bvh_mapping *m, char *err, size_t err_size)
 {
 	int best = -1, best_found = -1;
@@ -152,7 +152,7 @@ static bool find_arms(const bvh_file *file, bvh_mapping *m, char *err, size_t er
 						right_name(presets[p].left[r][c], name);
 					found[s][r] = find_normalised(file, name);
 				}
-				if (found[s][r] >= 0 && (r == 0 || bvh_is_ancestor(file, found[s][r - 1], found[s][r])))
+				if (found[s][r] >= 0)
 					count++;
 				else if (first_missing == NULL) {
 					if (s == EB_SIDE_LEFT)
@@ -177,8 +177,7 @@ static bool find_arms(const bvh_file *file, bvh_mapping *m, char *err, size_t er
 			if (err != NULL && err_size > 0)
 				snprintf(err, err_size,
 				         "no naming preset fits this skeleton: the closest, '%s', has no %s "
-				         "joint (looked for a name like '%s' below the one before it); "
-				         "name the joints in a --map file",
+				         "joint (looked for a name like '%s'); name the joints in a --map file",
 				         presets[best].name, best_missing, missing);
 		}
 	}

@@ -238,14 +238,23 @@ static void reference_direction(const converter *c, int j, vec3 out)
 	glm_vec3_normalize(out);
 }
 
-/* F: the reference pose's rotation of joint j away from the T-pose (stage). */
-static void reference_from_tpose(const converter *c, int j, versor out)
+/* F: the reference pose's rotation of joint j away from the T-pose (stage).
+ * An arm bone's is the chest's, then the shortest swing (in the chest's
+ * frame) from the T-pose direction onto the bone, so that the arm's twist
+ * does not depend on how the file's rest pose holds the arm. */
+static void reference_from_tpose(const converter *c, int j, const versor chest, versor out)
 {
 	vec3 u, t;
 	reference_direction(c, j, u);
 	tpose_direction(j, t);
 	if (!is_torso(j)) {
-		glm_quat_from_vecs(t, u, out);
+		versor chest_inv, swing;
+		vec3 u_chest;
+		glm_quat_conjugate((float *)chest, chest_inv);
+		glm_quat_rotatev(chest_inv, u, u_chest);
+		glm_quat_from_vecs(t, u_chest, swing);
+		glm_quat_mul((float *)chest, swing, out);
+		glm_quat_normalize(out);
 		return;
 	}
 	const vec3 *p = (const vec3 *)c->ref_world.position;
@@ -360,7 +369,7 @@ static void build_tpose(converter *c)
 		if (c->map[j] < 0)
 			continue;
 		owner[c->map[j]] = j;
-		reference_from_tpose(c, j, F[j]);
+		reference_from_tpose(c, j, F[EB_JOINT_CHEST], F[j]);
 		versor g_inv, tmp;
 		glm_quat_conjugate(c->ref_world.rotation[c->map[j]], g_inv);
 		glm_quat_mul(g_inv, c->R_inv, tmp);

@@ -14,8 +14,10 @@
  * facing -Z. A joint's orientation is its BVH world rotation relative to a
  * reference pose, composed with the reference pose's own rotation away from
  * the T-pose: torso and head joints from their bone direction and the
- * shoulder line, arm joints by the shortest rotation from the T-pose bone
- * direction (BVH has no palm direction, so arm twist is the reference's).
+ * shoulder line, arm joints as the chest's followed by the shortest swing
+ * (in the chest's frame) from the T-pose bone direction onto the bone: BVH
+ * has no palm direction, so the arm twist of the reference pose is taken as
+ * palms down.
  * The reference pose is the file's rest pose when that stands upright with
  * the shoulders apart, else the first converted frame. */
 #ifndef EMBODY_BVH_TO_TRACE_H
