@@ -1,0 +1,336 @@
+/* embody-client on the replay runtime through the Khronos loader: what the
+ * application prints is exactly what the trace holds, frame by frame, for
+ * every profile and option. test_replay_client CLIENT (XR_RUNTIME_JSON set
+ * by meson). */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmocka.h>
+
+#include <cglm/quat.h>
+#include <cglm/vec3.h>
+#include <cjson/cJSON.h>
+
+#include "make_trace.h"
+
+#define RATE 90.0
+#define FRAMES 120
+#define MAX_LINES 400
+
+static const char *client;
+static ebt_trace trace;
+static char trace_path[] = "/tmp/embody_test_client_XXXXXX";
+
+typedef struct run {
+	cJSON *lines[MAX_LINES];
+	int count;
+	int status;
+} run;
+
+static void run_client(const char *args, run *out)
+{
+	char command[1024];
+	snprintf(command, sizeof(command), "'%s' %s", client, args);
+	FILE *p = popen(command, "r");
+	assert_non_null(p);
+	out->count = 0;
+	static char line[1 << 16];
+	while (fgets(line, sizeof(line), p) != NULL && out->count < MAX_LINES) {
+		cJSON *j = cJSON_Parse(line);
+		assert_non_null(j);
+		out->lines[out->count++] = j;
+	}
+	int status = pclose(p);
+	out->status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+static void run_free(run *r)
+{
+	for (int i = 0; i < r->count; i++)
+		cJSON_Delete(r->lines[i]);
+	r->count = 0;
+}
+
+static const cJSON *get(const cJSON *o, const char *path)
+{
+	char key[64];
+	const cJSON *at = o;
+	while (*path != '\0' && at != NULL) {
+		const char *dot = strchr(path, '.');
+		size_t n = dot ? (size_t)(dot - path) : strlen(path);
+		memcpy(key, path, n);
+		key[n] = '\0';
+		at = cJSON_GetObjectItemCaseSensitive(at, key);
+		path += n + (dot ? 1 : 0);
+	}
+	if (at == NULL)
+		fail_msg("no field %s", path);
+	return at;
+}
+
+static bool get_bool(const cJSON *o, const char *path)
+{
+	const cJSON *v = get(o, path);
+	assert_true(cJSON_IsBool(v));
+	return cJSON_IsTrue(v);
+}
+
+static double get_number(const cJSON *o, const char *path)
+{
+	const cJSON *v = get(o, path);
+	assert_true(cJSON_IsNumber(v));
+	return v->valuedouble;
+}
+
+/* The client's location equals P_stage_x (float precision) and its flags. */
+static void assert_location(const cJSON *loc, const ebt_tracked_pose *want, int frame)
+{
+	int flags = (int)get_number(loc, "flags");
+	if (!want->valid) {
+		if (flags != 0)
+			fail_msg("frame %d: flags %d for an invalid pose", frame, flags);
+		return;
+	}
+	if (flags != 15)
+		fail_msg("frame %d: flags %d for a valid pose", frame, flags);
+	const cJSON *p = get(loc, "position"), *q = get(loc, "orientation");
+	for (int i = 0; i < 3; i++) {
+		float v = (float)cJSON_GetArrayItem(p, i)->valuedouble;
+		if (fabsf(v - want->pose.position[i]) > 1e-6f)
+			fail_msg("frame %d: position[%d] %.9g, trace %.9g", frame, i, v,
+			         want->pose.position[i]);
+	}
+	for (int i = 0; i < 4; i++) {
+		float v = (float)cJSON_GetArrayItem(q, i)->valuedouble;
+		if (fabsf(v - want->pose.orientation[i]) > 1e-6f)
+			fail_msg("frame %d: orientation[%d] %.9g, trace %.9g", frame, i, v,
+			         want->pose.orientation[i]);
+	}
+}
+
+static int setup(void **state)
+{
+	(void)state;
+	char err[EBT_ERR_SIZE];
+	int fd = mkstemp(trace_path);
+	if (fd < 0)
+		return -1;
+	close(fd);
+	if (!make_trace(FRAMES, RATE, &trace) ||
+	    !ebt_trace_write_file(trace_path, &trace, err, sizeof(err)))
+		return -1;
+	setenv("EMBODY_REPLAY_TRACE", trace_path, 1);
+	setenv("EMBODY_REPLAY_FAST", "1", 1);
+	unsetenv("EMBODY_REPLAY_LOOP");
+	unsetenv("EMBODY_REPLAY_CONTROLLER");
+	return 0;
+}
+
+static int teardown(void **state)
+{
+	(void)state;
+	remove(trace_path);
+	ebt_trace_fini(&trace);
+	return 0;
+}
+
+static void test_touch_client_sees_the_trace_exactly(void **state)
+{
+	(void)state;
+	run r;
+	run_client("--frames 130", &r);
+	assert_int_equal(r.status, 0);
+	assert_int_equal(r.count, 130);
+	double t0 = get_number(r.lines[0], "time");
+	int changes = 0;
+	for (int n = 0; n < r.count; n++) {
+		const cJSON *l = r.lines[n];
+		const ebt_frame *f = &trace.frames[n < FRAMES ? n : FRAMES - 1];
+		assert_int_equal((int)get_number(l, "frame"), n);
+		assert_true(get_number(l, "time") - t0 == (double)llround(n * 1e9 / RATE));
+		assert_string_equal(get(l, "sync")->valuestring, "XR_SUCCESS");
+		assert_string_equal(get(l, "profile.right")->valuestring,
+		                    "/interaction_profiles/oculus/touch_controller");
+		assert_location(get(l, "spaces.view"), &f->head, n);
+		assert_location(get(l, "spaces.left_grip"), &f->hands[EB_SIDE_LEFT].grip, n);
+		assert_location(get(l, "spaces.right_grip"), &f->hands[EB_SIDE_RIGHT].grip, n);
+		assert_location(get(l, "spaces.left_aim"), &f->hands[EB_SIDE_LEFT].aim, n);
+		assert_location(get(l, "spaces.right_aim"), &f->hands[EB_SIDE_RIGHT].aim, n);
+		const ebt_buttons *lb = &f->hands[EB_SIDE_LEFT].buttons;
+		const ebt_buttons *rb = &f->hands[EB_SIDE_RIGHT].buttons;
+		assert_int_equal(get_bool(l, "actions.primary.right.state"), rb->primary);
+		assert_int_equal(get_bool(l, "actions.primary.left.state"), lb->primary);
+		assert_int_equal(get_bool(l, "actions.secondary.right.state"), rb->secondary);
+		assert_int_equal(get_bool(l, "actions.secondary.left.state"), lb->secondary);
+		assert_int_equal(get_bool(l, "actions.menu.left.state"), lb->menu);
+		assert_false(get_bool(l, "actions.menu.right.active")); /* Touch: no right menu */
+		assert_true(get_bool(l, "actions.trigger.left.active"));
+		assert_true((float)get_number(l, "actions.trigger.left.state") == lb->trigger);
+		assert_true((float)get_number(l, "actions.trigger.right.state") == rb->trigger);
+		assert_true((float)get_number(l, "actions.squeeze.right.state") == rb->squeeze);
+		assert_true(get_bool(l, "actions.grip_pose.left.active"));
+		if (get_bool(l, "actions.primary.right.changed")) {
+			assert_true(n == 10 || n == 20);
+			assert_true(get_number(l, "actions.primary.right.last_change") ==
+			            get_number(l, "time"));
+			changes++;
+		}
+		const cJSON *views = get(l, "views");
+		assert_int_equal(cJSON_GetArraySize(views), 2);
+	}
+	assert_int_equal(changes, 2);
+	run_free(&r);
+}
+
+static void test_local_space_moves_everything(void **state)
+{
+	(void)state;
+	run stage, local;
+	run_client("--frames 3", &stage);
+	run_client("--frames 3 --space local", &local);
+	assert_int_equal(local.status, 0);
+	assert_int_equal(local.count, 3);
+	/* P_local_view = inverse(P_stage_local) * P_stage_view, P_stage_local documented */
+	versor yaw, inv;
+	glm_quatv(yaw, glm_rad(30.0f), (vec3){0, 1, 0});
+	glm_quat_inv(yaw, inv);
+	for (int n = 0; n < 3; n++) {
+		vec3 rel, want;
+		glm_vec3_sub(trace.frames[n].head.pose.position, (vec3){0.2f, 1.6f, -0.3f}, rel);
+		glm_quat_rotatev(inv, rel, want);
+		const cJSON *p = get(local.lines[n], "spaces.view.position");
+		for (int i = 0; i < 3; i++)
+			assert_float_equal(cJSON_GetArrayItem(p, i)->valuedouble, want[i], 1e-5);
+		const cJSON *ps = get(stage.lines[n], "spaces.view.position");
+		assert_true(fabs(cJSON_GetArrayItem(ps, 1)->valuedouble -
+		                 cJSON_GetArrayItem(p, 1)->valuedouble) > 1.5);
+	}
+	run_free(&stage);
+	run_free(&local);
+}
+
+static void test_index_profile(void **state)
+{
+	(void)state;
+	run r;
+	run_client("--frames 50 --profile index", &r);
+	assert_int_equal(r.status, 0);
+	assert_int_equal(r.count, 50);
+	for (int n = 0; n < r.count; n++) {
+		const cJSON *l = r.lines[n];
+		const ebt_frame *f = &trace.frames[n];
+		assert_string_equal(get(l, "profile.left")->valuestring,
+		                    "/interaction_profiles/valve/index_controller");
+		/* Index has A and B on both hands: the left ones are the trace's X and Y */
+		assert_int_equal(get_bool(l, "actions.primary.left.state"),
+		                 f->hands[EB_SIDE_LEFT].buttons.primary);
+		assert_int_equal(get_bool(l, "actions.secondary.left.state"),
+		                 f->hands[EB_SIDE_LEFT].buttons.secondary);
+		assert_int_equal(get_bool(l, "actions.primary.right.state"),
+		                 f->hands[EB_SIDE_RIGHT].buttons.primary);
+		assert_false(get_bool(l, "actions.menu.left.active"));
+		assert_location(get(l, "spaces.right_grip"), &f->hands[EB_SIDE_RIGHT].grip, n);
+	}
+	run_free(&r);
+}
+
+static void test_simple_profile(void **state)
+{
+	(void)state;
+	run r;
+	run_client("--frames 60 --profile simple", &r);
+	assert_int_equal(r.status, 0);
+	assert_int_equal(r.count, 60);
+	int pressed = 0;
+	for (int n = 0; n < r.count; n++) {
+		const cJSON *l = r.lines[n];
+		const ebt_buttons *lb = &trace.frames[n].hands[EB_SIDE_LEFT].buttons;
+		const ebt_buttons *rb = &trace.frames[n].hands[EB_SIDE_RIGHT].buttons;
+		assert_string_equal(get(l, "profile.right")->valuestring,
+		                    "/interaction_profiles/khr/simple_controller");
+		/* the client's trigger is bound to select/click: trigger click or A/X */
+		bool select = rb->trigger_click || rb->primary;
+		assert_true(get_number(l, "actions.trigger.right.state") == (select ? 1.0 : 0.0));
+		pressed += select;
+		assert_int_equal(get_bool(l, "actions.menu.left.state"), lb->menu || lb->secondary);
+		assert_int_equal(get_bool(l, "actions.menu.right.state"), rb->secondary);
+		assert_false(get_bool(l, "actions.primary.right.active"));
+	}
+	assert_true(pressed > 0 && pressed < 60);
+	run_free(&r);
+}
+
+static void test_no_suggest_no_sync_sync_zero(void **state)
+{
+	(void)state;
+	const char *const modes[] = {"--no-suggest", "--no-sync", "--sync-zero"};
+	for (int m = 0; m < 3; m++) {
+		char args[64];
+		snprintf(args, sizeof(args), "--frames 12 %s", modes[m]);
+		run r;
+		run_client(args, &r);
+		assert_int_equal(r.status, 0);
+		assert_int_equal(r.count, 12);
+		for (int n = 0; n < r.count; n++) {
+			const cJSON *l = r.lines[n];
+			assert_false(get_bool(l, "actions.primary.right.active"));
+			assert_false(get_bool(l, "actions.trigger.left.active"));
+			assert_false(get_bool(l, "actions.grip_pose.left.active"));
+			assert_int_equal((int)get_number(l, "spaces.left_grip.flags"), 0);
+			/* the headset does not depend on actions */
+			assert_location(get(l, "spaces.view"), &trace.frames[n].head, n);
+		}
+		if (m == 0)
+			assert_true(cJSON_IsNull(get(r.lines[0], "profile.left")));
+		if (m == 1)
+			assert_true(cJSON_IsNull(get(r.lines[0], "sync")));
+		if (m == 2)
+			assert_string_equal(get(r.lines[0], "sync")->valuestring, "XR_SUCCESS");
+		run_free(&r);
+	}
+}
+
+static void test_real_time_mode_and_bad_arguments(void **state)
+{
+	(void)state;
+	unsetenv("EMBODY_REPLAY_FAST");
+	run r;
+	run_client("--frames 4", &r);
+	setenv("EMBODY_REPLAY_FAST", "1", 1);
+	assert_int_equal(r.status, 0);
+	assert_int_equal(r.count, 4);
+	for (int n = 1; n < r.count; n++)
+		assert_true(get_number(r.lines[n], "time") > get_number(r.lines[n - 1], "time"));
+	run_free(&r);
+	run_client("--frames x 2>/dev/null", &r);
+	assert_int_equal(r.status, 2);
+	assert_int_equal(r.count, 0);
+	run_client("--bogus 2>/dev/null", &r);
+	assert_int_equal(r.status, 2);
+}
+
+int main(int argc, char **argv)
+{
+	if (argc != 2) {
+		fprintf(stderr, "usage: test_replay_client EMBODY_CLIENT\n");
+		return 2;
+	}
+	client = argv[1];
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_touch_client_sees_the_trace_exactly),
+		cmocka_unit_test(test_local_space_moves_everything),
+		cmocka_unit_test(test_index_profile),
+		cmocka_unit_test(test_simple_profile),
+		cmocka_unit_test(test_no_suggest_no_sync_sync_zero),
+		cmocka_unit_test(test_real_time_mode_and_bad_arguments),
+	};
+	return cmocka_run_group_tests(tests, setup, teardown);
+}
