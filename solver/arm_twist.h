@@ -12,7 +12,9 @@ void eb_swing_twist(versor q, vec3 axis, versor out_swing, versor out_twist);
 float eb_twist_angle(versor twist, vec3 axis);
 
 /* Fraction of the hand's twist about the forearm that the forearm bone takes,
- * so that a skinned forearm does not candy-wrap at the wrist. */
+ * so that a skinned forearm does not candy-wrap at the wrist (the forearm's
+ * radius and ulna carry the twist along their length; its middle turns half).
+ * eb_arm_twist_forearm takes exactly this half without trigonometry. */
 #define EB_FOREARM_TWIST_SHARE 0.5f
 
 /* The forearm orientation to output: `lower` (the hinge-only forearm) turned

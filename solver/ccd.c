@@ -2,6 +2,7 @@
  * toward the goal, then the shoulder turns the whole arm toward it; the arm
  * then swivels about the shoulder-to-wrist line toward the pole (the wrist
  * does not move) and the joint limits clamp, all inside each iteration.
+ * Positions are carried along with each turn instead of being recomputed.
  * Optional damping low-passes the result toward the solution with a time
  * constant, which is the same at any frame rate. */
 #include <math.h>
@@ -15,113 +16,192 @@
  * the hinge sees no turn to make. */
 #define EB_CCD_STUCK_ELBOW 0.01f
 
+typedef struct ccd_arm {
+	eb_arm_chain chain;
+	vec3 elbow, wrist, hinge; /* stage, follow chain */
+} ccd_arm;
+
+static void sync(const eb_arm_goal *goal, ccd_arm *arm)
+{
+	eb_arm_chain_positions(goal, &arm->chain, arm->elbow, arm->wrist);
+	eb_arm_chain_hinge(goal->side, &arm->chain, arm->hinge);
+}
+
+/* The shortest turn taking direction a to direction b (any lengths);
+ * `half_turn_axis` when they are opposite. False when either is ~zero. */
+static bool turn_between(vec3 a, vec3 b, vec3 half_turn_axis, versor out_q)
+{
+	float la = glm_vec3_norm(a), lb = glm_vec3_norm(b), norm;
+	vec3 axis;
+
+	if (!(la > 1e-9f) || !(lb > 1e-9f))
+		return false;
+	glm_vec3_cross(a, b, axis);
+	glm_quat_init(out_q, axis[0], axis[1], axis[2], la * lb + glm_vec3_dot(a, b));
+	norm = glm_quat_norm(out_q);
+	if (norm < 1e-6f * la * lb) {
+		glm_quat_init(out_q, half_turn_axis[0], half_turn_axis[1], half_turn_axis[2], 0.0f);
+		norm = glm_quat_norm(out_q);
+	}
+	glm_vec4_scale(out_q, 1.0f / norm, out_q);
+	return true;
+}
+
+static void rotate_about(vec3 pivot, versor q, vec3 point)
+{
+	vec3 r;
+
+	glm_vec3_sub(point, pivot, r);
+	glm_quat_rotatev(q, r, r);
+	glm_vec3_add(pivot, r, point);
+}
+
+/* Turns the whole arm about the shoulder. */
+static void turn_arm(const eb_arm_goal *goal, versor q, ccd_arm *arm)
+{
+	versor upper;
+
+	glm_quat_mul(q, arm->chain.upper, upper);
+	glm_quat_normalize_to(upper, arm->chain.upper);
+	rotate_about((float *)goal->shoulder, q, arm->elbow);
+	rotate_about((float *)goal->shoulder, q, arm->wrist);
+	glm_quat_rotatev(q, arm->hinge, arm->hinge);
+}
+
+static void rotate_elbow(const eb_arm_goal *goal, const eb_joint_limits *limits, ccd_arm *arm)
+{
+	vec3 to_wrist, to_goal;
+	versor turn;
+	float delta, elbow;
+
+	glm_vec3_sub(arm->wrist, arm->elbow, to_wrist);
+	glm_vec3_sub((float *)goal->wrist, arm->elbow, to_goal);
+	glm_vec3_muladds(arm->hinge, -glm_vec3_dot(to_wrist, arm->hinge), to_wrist);
+	glm_vec3_muladds(arm->hinge, -glm_vec3_dot(to_goal, arm->hinge), to_goal);
+	if (!turn_between(to_wrist, to_goal, arm->hinge, turn))
+		return;
+	delta = 2.0f * atan2f(glm_vec3_dot(turn, arm->hinge), turn[3]);
+	elbow = eb_limit_elbow(limits, arm->chain.elbow + delta);
+	if (elbow != arm->chain.elbow + delta)
+		glm_quatv(turn, elbow - arm->chain.elbow, arm->hinge);
+	arm->chain.elbow = elbow;
+	rotate_about(arm->elbow, turn, arm->wrist);
+}
+
+static void rotate_shoulder(const eb_arm_goal *goal, ccd_arm *arm)
+{
+	vec3 to_wrist, to_goal, ortho;
+	versor turn;
+
+	glm_vec3_sub(arm->wrist, (float *)goal->shoulder, to_wrist);
+	glm_vec3_sub((float *)goal->wrist, (float *)goal->shoulder, to_goal);
+	glm_vec3_ortho(to_wrist, ortho);
+	glm_vec3_normalize(ortho);
+	if (turn_between(to_wrist, to_goal, ortho, turn))
+		turn_arm(goal, turn, arm);
+}
+
+/* Turns the arm about the shoulder-to-wrist line so the elbow lies on the
+ * pole's side; a straight arm turns about itself so that it will bend that way. */
+static void swivel(const eb_arm_goal *goal, ccd_arm *arm)
+{
+	vec3 axis, e, p, bone, n, want;
+	versor turn;
+	float len;
+
+	glm_vec3_sub(arm->wrist, (float *)goal->shoulder, axis);
+	len = glm_vec3_norm(axis);
+	if (!(len > 1e-6f))
+		return;
+	glm_vec3_scale(axis, 1.0f / len, axis);
+	glm_vec3_sub(arm->elbow, (float *)goal->shoulder, e);
+	glm_vec3_copy(e, bone);
+	glm_vec3_muladds(axis, -glm_vec3_dot(e, axis), e);
+	if (glm_vec3_norm2(e) > 1e-8f * goal->upper_length * goal->upper_length) {
+		glm_vec3_sub((float *)goal->pole, (float *)goal->shoulder, p);
+		glm_vec3_muladds(axis, -glm_vec3_dot(p, axis), p);
+		if (glm_vec3_norm2(p) < 1e-8f)
+			return;
+		if (turn_between(e, p, axis, turn))
+			turn_arm(goal, turn, arm);
+		return;
+	}
+	glm_vec3_normalize(bone);
+	eb_arm_pole_direction(goal, bone, arm->hinge, n);
+	glm_vec3_cross(n, bone, want);
+	if (turn_between(arm->hinge, want, bone, turn))
+		turn_arm(goal, turn, arm);
+}
+
+static void limit_shoulder(const eb_arm_goal *goal, const eb_joint_limits *limits, ccd_arm *arm)
+{
+	if (eb_limit_shoulder(limits, goal->side, (float *)goal->torso, arm->chain.upper))
+		sync(goal, arm);
+}
+
 /* The flexion that would put the wrist at the goal's distance. */
-static float flexion_for_reach(const eb_arm_goal *goal)
+static float flexion_for_reach(const eb_arm_goal *goal, float dist)
 {
 	float l1 = goal->upper_length, l2 = goal->lower_length;
-	float dist = glm_vec3_distance((float *)goal->wrist, (float *)goal->shoulder);
 	float c = (dist * dist - l1 * l1 - l2 * l2) / (2.0f * l1 * l2);
 
 	return acosf(glm_clamp(c, -1.0f, 1.0f));
-}
-
-static float distance_to_goal(const eb_arm_goal *goal, const eb_arm_chain *chain)
-{
-	vec3 elbow, wrist;
-
-	eb_arm_chain_positions(goal, chain, elbow, wrist);
-	return glm_vec3_distance(wrist, (float *)goal->wrist);
-}
-
-static void rotate_elbow(const eb_arm_goal *goal, const eb_joint_limits *limits, eb_arm_chain *chain)
-{
-	vec3 elbow, wrist, hinge, to_wrist, to_goal, cross;
-	float delta;
-
-	eb_arm_chain_positions(goal, chain, elbow, wrist);
-	eb_arm_chain_hinge(goal->side, chain, hinge);
-	glm_vec3_sub(wrist, elbow, to_wrist);
-	glm_vec3_sub((float *)goal->wrist, elbow, to_goal);
-	glm_vec3_muladds(hinge, -glm_vec3_dot(to_wrist, hinge), to_wrist);
-	glm_vec3_muladds(hinge, -glm_vec3_dot(to_goal, hinge), to_goal);
-	if (glm_vec3_norm2(to_goal) < 1e-12f)
-		return;
-	glm_vec3_cross(to_wrist, to_goal, cross);
-	delta = atan2f(glm_vec3_dot(cross, hinge), glm_vec3_dot(to_wrist, to_goal));
-	chain->elbow = eb_limit_elbow(limits, chain->elbow + delta);
-}
-
-static void rotate_shoulder(const eb_arm_goal *goal, eb_arm_chain *chain)
-{
-	vec3 elbow, wrist, to_wrist, to_goal, axis;
-	versor turn, turned;
-	float sine;
-
-	eb_arm_chain_positions(goal, chain, elbow, wrist);
-	glm_vec3_sub(wrist, (float *)goal->shoulder, to_wrist);
-	glm_vec3_sub((float *)goal->wrist, (float *)goal->shoulder, to_goal);
-	glm_vec3_cross(to_wrist, to_goal, axis);
-	sine = glm_vec3_norm(axis);
-	/* not glm_quat_from_vecs: it rounds turns below ~0.5 mrad to none */
-	if (!(sine > 1e-12f))
-		return;
-	glm_vec3_scale(axis, 1.0f / sine, axis);
-	glm_quatv(turn, atan2f(sine, glm_vec3_dot(to_wrist, to_goal)), axis);
-	glm_quat_mul(turn, chain->upper, turned);
-	glm_quat_normalize_to(turned, chain->upper);
 }
 
 int eb_ccd_solve(const eb_arm_goal *goal, const eb_arm_params *params, const eb_arm_chain *warm,
                  float dt, eb_arm_chain *out_chain)
 {
 	const eb_joint_limits *limits = eb_joint_limits_default();
-	float unstick = eb_limit_elbow(limits, flexion_for_reach(goal));
-	eb_arm_chain chain;
+	float dist = glm_vec3_distance((float *)goal->wrist, (float *)goal->shoulder);
+	float tolerance2 = params->tolerance * params->tolerance;
+	float unstick = eb_limit_elbow(limits, flexion_for_reach(goal, dist));
+	ccd_arm arm;
 	int iterations = 0;
 
 	if (warm)
-		chain = *warm;
+		arm.chain = *warm;
 	else
-		eb_arm_chain_to_stage(goal, &(eb_arm_chain){GLM_QUAT_IDENTITY_INIT, 0.0f}, &chain);
+		eb_arm_chain_to_stage(goal, &(eb_arm_chain){GLM_QUAT_IDENTITY_INIT, 0.0f}, &arm.chain);
+	sync(goal, &arm);
 
-	if (glm_vec3_distance((float *)goal->wrist, (float *)goal->shoulder) >=
-	    goal->upper_length + goal->lower_length) {
+	if (dist >= goal->upper_length + goal->lower_length) {
 		/* out of reach (as FABRIK checks first): CCD would only creep toward
 		 * the straight arm, so straighten it and point it at the goal */
-		chain.elbow = 0.0f;
-		rotate_shoulder(goal, &chain);
-		eb_arm_chain_swivel_to_pole(goal, &chain);
-		eb_limit_shoulder(limits, goal->side, (float *)goal->torso, chain.upper);
+		arm.chain.elbow = 0.0f;
+		sync(goal, &arm);
+		rotate_shoulder(goal, &arm);
+		swivel(goal, &arm);
+		limit_shoulder(goal, limits, &arm);
 		iterations = 1;
 	}
 
-	while (iterations < params->max_iterations) {
-		if (distance_to_goal(goal, &chain) <= params->tolerance)
-			break;
+	while (iterations < params->max_iterations &&
+	       glm_vec3_distance2(arm.wrist, (float *)goal->wrist) > tolerance2) {
 		iterations++;
-		if (chain.elbow < EB_CCD_STUCK_ELBOW && unstick > EB_CCD_STUCK_ELBOW) {
+		if (arm.chain.elbow < EB_CCD_STUCK_ELBOW && unstick > EB_CCD_STUCK_ELBOW) {
 			/* restart from a bend that fits the goal's distance, toward the pole */
-			eb_arm_chain_swivel_to_pole(goal, &chain);
-			chain.elbow = unstick;
+			swivel(goal, &arm);
+			arm.chain.elbow = unstick;
+			sync(goal, &arm);
 		} else {
-			rotate_elbow(goal, limits, &chain);
+			rotate_elbow(goal, limits, &arm);
 		}
-		rotate_shoulder(goal, &chain);
-		eb_arm_chain_swivel_to_pole(goal, &chain);
-		eb_limit_shoulder(limits, goal->side, (float *)goal->torso, chain.upper);
+		rotate_shoulder(goal, &arm);
+		swivel(goal, &arm);
+		limit_shoulder(goal, limits, &arm);
 	}
 	/* with no movement to make, still settle the swivel and the limits */
 	if (iterations == 0) {
-		eb_arm_chain_swivel_to_pole(goal, &chain);
-		eb_limit_shoulder(limits, goal->side, (float *)goal->torso, chain.upper);
+		swivel(goal, &arm);
+		limit_shoulder(goal, limits, &arm);
 	}
 
 	if (warm && params->ccd_damping_seconds > 0.0f) {
 		float follow = 1.0f - expf(-dt / params->ccd_damping_seconds);
 
-		eb_arm_chain_mix(warm, &chain, follow, &chain);
-		eb_limit_shoulder(limits, goal->side, (float *)goal->torso, chain.upper);
+		eb_arm_chain_mix(warm, &arm.chain, follow, &arm.chain);
+		eb_limit_shoulder(limits, goal->side, (float *)goal->torso, arm.chain.upper);
 	}
-	*out_chain = chain;
+	*out_chain = arm.chain;
 	return iterations;
 }

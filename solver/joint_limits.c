@@ -15,7 +15,34 @@ static const eb_joint_limits default_limits = {
 	.shoulder_twist_min = -100.0f * GLM_PIf / 180.0f,
 	.shoulder_twist_max = 120.0f * GLM_PIf / 180.0f,
 	.wrist_swing_max = 80.0f * GLM_PIf / 180.0f,
+	/* what eb_joint_limits_derive gives for the angles above (a test checks) */
+	.cos_elbow_max = -0.86602540f,
+	.sin_half_cone_forward = 0.38268343f,
+	.cos_half_cone_forward = 0.92387953f,
+	.sin_half_shoulder_swing = 0.81915204f,
+	.cos_half_shoulder_swing = 0.57357644f,
+	.sin_half_twist_min = -0.76604444f,
+	.cos_half_twist_min = 0.64278761f,
+	.sin_half_twist_max = 0.86602540f,
+	.cos_half_twist_max = 0.5f,
+	.sin_half_wrist_swing = 0.64278761f,
+	.cos_half_wrist_swing = 0.76604444f,
 };
+
+void eb_joint_limits_derive(eb_joint_limits *limits)
+{
+	limits->cos_elbow_max = cosf(limits->elbow_max);
+	limits->sin_half_cone_forward = sinf(limits->shoulder_cone_forward * 0.5f);
+	limits->cos_half_cone_forward = cosf(limits->shoulder_cone_forward * 0.5f);
+	limits->sin_half_shoulder_swing = sinf(limits->shoulder_swing_max * 0.5f);
+	limits->cos_half_shoulder_swing = cosf(limits->shoulder_swing_max * 0.5f);
+	limits->sin_half_twist_min = sinf(limits->shoulder_twist_min * 0.5f);
+	limits->cos_half_twist_min = cosf(limits->shoulder_twist_min * 0.5f);
+	limits->sin_half_twist_max = sinf(limits->shoulder_twist_max * 0.5f);
+	limits->cos_half_twist_max = cosf(limits->shoulder_twist_max * 0.5f);
+	limits->sin_half_wrist_swing = sinf(limits->wrist_swing_max * 0.5f);
+	limits->cos_half_wrist_swing = cosf(limits->wrist_swing_max * 0.5f);
+}
 
 const eb_joint_limits *eb_joint_limits_default(void)
 {
@@ -35,11 +62,11 @@ float eb_limit_elbow(const eb_joint_limits *limits, float elbow)
 static void shoulder_relative(const eb_joint_limits *limits, eb_side side, versor torso,
                               versor upper, versor out_neutral, versor out_relative)
 {
-	vec3 hinge;
 	versor torso_inv, local, neutral_inv;
 
-	eb_arm_hinge_axis(side, hinge);
-	glm_quatv(out_neutral, limits->shoulder_cone_forward, hinge);
+	/* the cone axis: the rest arm turned forward about the rest hinge (+-Y) */
+	glm_quat_init(out_neutral, 0.0f, eb_arm_side_sign(side) * limits->sin_half_cone_forward, 0.0f,
+	              limits->cos_half_cone_forward);
 	glm_quat_conjugate(torso, torso_inv);
 	glm_quat_mul(torso_inv, upper, local);
 	glm_quat_conjugate(out_neutral, neutral_inv);
@@ -52,18 +79,40 @@ static float swing_angle(versor swing)
 	return 2.0f * atan2f(glm_quat_imaglen(swing), fabsf(swing[3]));
 }
 
-/* Limits the rotation angle of `swing` (any axis) to `max`. */
-static bool clamp_swing(versor swing, float max)
+/* Limits the rotation angle of `swing` (any axis) to the angle whose half
+ * has the given sine and cosine. */
+static bool clamp_swing(versor swing, float sin_half_max, float cos_half_max)
 {
-	float angle = swing_angle(swing);
+	float sign = swing[3] < 0.0f ? -1.0f : 1.0f;
 	vec3 axis;
 
-	if (angle <= max)
+	if (sign * swing[3] >= cos_half_max)
 		return false;
 	glm_quat_imagn(swing, axis);
-	if (swing[3] < 0.0f)
-		glm_vec3_negate(axis);
-	glm_quatv(swing, max, axis);
+	glm_vec3_scale(axis, sign * sin_half_max, axis);
+	glm_quat_init(swing, axis[0], axis[1], axis[2], cos_half_max);
+	return true;
+}
+
+/* Clamps a twist about `axis` into the anatomical range; `sign` turns the
+ * side's axis into the anatomical sense. */
+static bool clamp_twist(const eb_joint_limits *limits, float sign, vec3 axis, versor twist)
+{
+	float w_sign = twist[3] < 0.0f ? -1.0f : 1.0f;
+	float s = w_sign * sign * glm_vec3_dot(twist, axis); /* sine of the half angle */
+	float sin_half, cos_half;
+
+	if (s < limits->sin_half_twist_min) {
+		sin_half = limits->sin_half_twist_min;
+		cos_half = limits->cos_half_twist_min;
+	} else if (s > limits->sin_half_twist_max) {
+		sin_half = limits->sin_half_twist_max;
+		cos_half = limits->cos_half_twist_max;
+	} else {
+		return false;
+	}
+	glm_quat_init(twist, axis[0] * sign * sin_half, axis[1] * sign * sin_half,
+	              axis[2] * sign * sin_half, cos_half);
 	return true;
 }
 
@@ -85,7 +134,6 @@ bool eb_limit_shoulder(const eb_joint_limits *limits, eb_side side, versor torso
 	vec3 axis;
 	versor neutral, relative, swing, twist, local, stage;
 	float sign = eb_arm_side_sign(side);
-	float twist_angle;
 	bool changed = false;
 
 	eb_arm_rest_axis(side, axis);
@@ -96,14 +144,8 @@ bool eb_limit_shoulder(const eb_joint_limits *limits, eb_side side, versor torso
 
 		shoulder_relative(limits, side, torso, upper, neutral, relative);
 		eb_swing_twist(relative, axis, swing, twist);
-		clamped = clamp_swing(swing, limits->shoulder_swing_max);
-		twist_angle = sign * eb_twist_angle(twist, axis);
-		if (twist_angle < limits->shoulder_twist_min || twist_angle > limits->shoulder_twist_max) {
-			twist_angle = glm_clamp(twist_angle, limits->shoulder_twist_min,
-			                        limits->shoulder_twist_max);
-			glm_quatv(twist, sign * twist_angle, axis);
-			clamped = true;
-		}
+		clamped = clamp_swing(swing, limits->sin_half_shoulder_swing, limits->cos_half_shoulder_swing);
+		clamped |= clamp_twist(limits, sign, axis, twist);
 		if (!clamped)
 			break;
 		glm_quat_mul(swing, twist, relative);
@@ -134,7 +176,7 @@ bool eb_limit_wrist(const eb_joint_limits *limits, eb_side side, versor lower, v
 	glm_quat_conjugate(lower, lower_inv);
 	glm_quat_mul(lower_inv, hand, local);
 	eb_swing_twist(local, axis, swing, twist);
-	if (!clamp_swing(swing, limits->wrist_swing_max))
+	if (!clamp_swing(swing, limits->sin_half_wrist_swing, limits->cos_half_wrist_swing))
 		return false;
 	glm_quat_mul(swing, twist, clamped);
 	glm_quat_mul(lower, clamped, stage);

@@ -25,9 +25,21 @@ typedef struct eb_joint_limits {
 	float shoulder_twist_min;
 	float shoulder_twist_max;
 	float wrist_swing_max;
+	/* derived (eb_joint_limits_derive), so that a check needs no trigonometry */
+	float cos_elbow_max;
+	float sin_half_cone_forward, cos_half_cone_forward;
+	float sin_half_shoulder_swing, cos_half_shoulder_swing;
+	float sin_half_twist_min, cos_half_twist_min;
+	float sin_half_twist_max, cos_half_twist_max;
+	float sin_half_wrist_swing, cos_half_wrist_swing;
 } eb_joint_limits;
 
+/* Elbow 0..150 deg; shoulder cone 110 deg around the T-pose arm turned 45 deg
+ * forward, twist -100..+120 deg; wrist swing 80 deg. */
 const eb_joint_limits *eb_joint_limits_default(void);
+
+/* Fills the derived fields from the angles. */
+void eb_joint_limits_derive(eb_joint_limits *limits);
 
 float eb_limit_elbow(const eb_joint_limits *limits, float elbow);
 

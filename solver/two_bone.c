@@ -12,8 +12,8 @@ int eb_two_bone_solve(const eb_arm_goal *goal, const eb_arm_chain *warm, eb_arm_
 	const eb_joint_limits *limits = eb_joint_limits_default();
 	float l1 = goal->upper_length, l2 = goal->lower_length;
 	float reach_max = l1 + l2;
-	float reach_min = sqrtf(fmaxf(l1 * l1 + l2 * l2 + 2.0f * l1 * l2 * cosf(limits->elbow_max), 0.0f));
-	float dist, area4, cos_elbow, cos_shoulder, sin_shoulder, shoulder, elbow;
+	float reach_min = sqrtf(fmaxf(l1 * l1 + l2 * l2 + 2.0f * l1 * l2 * limits->cos_elbow_max, 0.0f));
+	float dist, area4, cos_elbow, cos_shoulder, sin_shoulder, norm, elbow;
 	eb_arm_chain start;
 	vec3 u, n, hint, bone, hinge;
 
@@ -41,11 +41,16 @@ int eb_two_bone_solve(const eb_arm_goal *goal, const eb_arm_chain *warm, eb_arm_
 	area4 = sqrtf(fmaxf((l1 + l2 + dist) * (l2 + dist - l1) * (l1 + dist - l2) * (l1 + l2 - dist), 0.0f));
 	cos_elbow = (dist * dist - l1 * l1 - l2 * l2) / (2.0f * l1 * l2);
 	elbow = eb_limit_elbow(limits, atan2f(area4 / (2.0f * l1 * l2), cos_elbow));
-	cos_shoulder = (l1 * l1 + dist * dist - l2 * l2) / (2.0f * l1 * dist);
-	sin_shoulder = area4 / (2.0f * l1 * dist);
-	shoulder = atan2f(sin_shoulder, cos_shoulder);
-	cos_shoulder = cosf(shoulder);
-	sin_shoulder = sinf(shoulder);
+	/* the shoulder's angle off the goal line: cosine and sine share a factor */
+	cos_shoulder = l1 * l1 + dist * dist - l2 * l2;
+	sin_shoulder = area4;
+	norm = sqrtf(cos_shoulder * cos_shoulder + sin_shoulder * sin_shoulder);
+	if (norm > 0.0f) {
+		cos_shoulder /= norm;
+		sin_shoulder /= norm;
+	} else {
+		cos_shoulder = 1.0f;
+	}
 
 	eb_arm_pole_direction(goal, u, hint, n);
 	glm_vec3_scale(u, cos_shoulder, bone);

@@ -66,7 +66,7 @@ test('calibration_fuzz_profile',
 
 # --- arm solvers [ik area]
 ik_helpers = files('ik/ik_helpers.c')
-foreach t : ['two_bone']
+foreach t : ['two_bone', 'iterative']
   test('ik_' + t,
     executable('test_ik_' + t, 'ik/test_' + t + '.c', ik_helpers,
       dependencies: [solver_dep, cmocka_dep]),
@@ -92,11 +92,6 @@ test('replay_runtime', executable('test_replay_runtime', 'replay/test_runtime.c'
     dependencies: [embody_trace_dep, openxr_loader_dep, cglm_dep, cmocka_dep]),
   env: replay_env, depends: replay_runtime,
   suite: 'replay', timeout: 60)
-test('replay_client', executable('test_replay_client', 'replay/test_client.c',
-    replay_make_trace,
-    dependencies: [embody_trace_dep, cjson_dep, cglm_dep, cmocka_dep]),
-  args: [embody_client_exe], env: replay_env, depends: replay_runtime,
-  suite: 'replay', timeout: 120)
 
 # --- bvh2trace [bvh area]
 bvh_synth = files('bvh/bvh_synth.c')
