@@ -39,6 +39,19 @@ same_body(const eb_body *x, const eb_body *y)
 	return x->height == y->height && x->arm_span == y->arm_span;
 }
 
+/* The relaxed pose of a lost arm, in the body frame at the shoulder: hanging
+ * down beside the body, palm in. */
+static void
+relaxed_goal(const eb_avatar *a, eb_side side, eb_pose *out_pose)
+{
+	const float out = side == EB_SIDE_LEFT ? -1.0f : 1.0f;
+	float reach = EB_RELAXED_REACH * (a->proportions.upper_arm_length + a->proportions.lower_arm_length);
+	out_pose->position[0] = 0.04f * out;
+	out_pose->position[1] = -sqrtf(reach * reach - 0.04f * 0.04f);
+	out_pose->position[2] = 0.0f;
+	glm_quatv(out_pose->orientation, -out * GLM_PI_2f, (vec3){0.0f, 0.0f, 1.0f});
+}
+
 /* requested_body with body_override applied becomes the body in force. */
 static void
 apply_body(eb_avatar *a)
@@ -54,6 +67,8 @@ apply_body(eb_avatar *a)
 		return;
 	a->body = now;
 	eb_skeleton_build(&a->proportions, &a->skeleton);
+	relaxed_goal(a, EB_SIDE_LEFT, &a->P_body_relaxed[EB_SIDE_LEFT]);
+	relaxed_goal(a, EB_SIDE_RIGHT, &a->P_body_relaxed[EB_SIDE_RIGHT]);
 	a->skeleton_changed++;
 	if (!a->has_head)
 		publish_rest(a);
@@ -129,19 +144,6 @@ eb_avatar_reset(eb_avatar *avatar)
 		reset_motion(avatar);
 }
 
-/* The relaxed pose of a lost arm, in the body frame at the shoulder: hanging
- * down beside the body, palm in. */
-static void
-relaxed_goal(const eb_avatar *a, eb_side side, eb_pose *out_pose)
-{
-	const float out = side == EB_SIDE_LEFT ? -1.0f : 1.0f;
-	float reach = EB_RELAXED_REACH * (a->proportions.upper_arm_length + a->proportions.lower_arm_length);
-	out_pose->position[0] = 0.04f * out;
-	out_pose->position[1] = -sqrtf(reach * reach - 0.04f * 0.04f);
-	out_pose->position[2] = 0.0f;
-	glm_quatv(out_pose->orientation, -out * GLM_PI_2f, (vec3){0.0f, 0.0f, 1.0f});
-}
-
 static bool
 finite_pose(const eb_pose *p)
 {
@@ -160,9 +162,9 @@ solve_arm(eb_avatar *a, eb_side side, const eb_pose *P_stage_wrist, bool tracked
 	eb_quat_yaw(a->body_yaw, P_stage_body.orientation);
 	glm_vec3_copy(out_joints[jt[0]].position, P_stage_body.position);
 
-	eb_pose rest, goal;
-	relaxed_goal(a, side, &rest);
-	eb_arm_guard_step(&a->arm_guard[side], tracked, P_stage_wrist, &P_stage_body, &rest, dt, &goal);
+	eb_pose goal;
+	eb_arm_guard_step(&a->arm_guard[side], tracked, P_stage_wrist, &P_stage_body,
+	                  &a->P_body_relaxed[side], dt, &goal);
 
 	eb_arm_goal g;
 	g.side = side;

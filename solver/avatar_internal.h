@@ -17,6 +17,7 @@ struct eb_avatar {
 	eb_proportions proportions;
 	eb_skeleton skeleton;
 	uint32_t skeleton_changed;
+	eb_pose P_body_relaxed[EB_SIDE_COUNT]; /* where a lost arm relaxes to, body frame at the shoulder */
 
 	eb_calibration calibration;
 	eb_forward_state forward;
