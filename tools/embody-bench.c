@@ -86,6 +86,8 @@ main(int argc, char **argv)
 	qsort(batch_ns, batches, sizeof(*batch_ns), compare_double);
 	printf("solver=%s estimator=%s steps=%ld batch=%d\n", ebt_solver_name(config.arm_solver),
 	       ebt_estimator_name(config.forward), batches * BATCH, BATCH);
+	/* The best batch shows the step's cost with the least interference from other load. */
+	printf("step_ns_min=%.0f\n", batch_ns[0]);
 	printf("step_ns_mean=%.0f\n", total / batches);
 	printf("step_ns_p99=%.0f\n", batch_ns[(long)(0.99 * (batches - 1))]);
 	printf("step_ns_median=%.0f\n", batch_ns[batches / 2]);
