@@ -94,7 +94,10 @@ void eb_forward_dir_of(float yaw, vec3 out_dir)
 
 float eb_forward_wrap(float angle)
 {
-	return remainderf(angle, 2.0f * GLM_PIf);
+	/* remainderf costs ten times this; the angles here are rarely outside. */
+	if (angle >= -GLM_PIf && angle <= GLM_PIf)
+		return angle;
+	return angle - 2.0f * GLM_PIf * floorf((angle + GLM_PIf) / (2.0f * GLM_PIf));
 }
 
 void eb_forward_init(eb_forward_state *state)

@@ -21,6 +21,16 @@
  *   chest, so this is the body's front, also with the arms crossed.
  * - With no usable hands (lost, or closer than EB_FORWARD_MIN_HAND_SPAN) the
  *   hands count as unstable with no opinion: the body follows a stable head.
+ * - Where the reference takes "the head forward" because head and hands agree
+ *   (case 2 agreeing, case 3), we take the middle of the two: on CMU and
+ *   boxing motion capture the head sits ~10 degrees off the chest for long
+ *   stretches and the hand line as often the other way.
+ * - A fourth case, turning: while the head is unstable, if the hand line
+ *   turns the same way by a similar angle, the body is turning (a glance
+ *   moves the head alone, a reach turns the hand line against the head), and
+ *   the yaw follows the middle of the newest head and hand forwards instead of
+ *   waiting for the head to settle. On CMU 01_01 (two 180-degree jump turns)
+ *   this takes the 99th-percentile error from 171 to 24 degrees.
  *
  * Thresholds (degrees; full weight below the first, none above the second):
  * - head stable 5..15: the window mean lags a steady head turn by about half
@@ -56,6 +66,15 @@
  * line: between cos 80 and cos 60 its share in the case-2 blend fades in. */
 #define EB_HISTORY_SIDE_KNOWN_LO 0.17f
 #define EB_HISTORY_SIDE_KNOWN_HI 0.5f
+/* A body turn: head and hand line both this far from their window means
+ * (the head's then unstable), the same way, the smaller at least this share
+ * of the larger. */
+#define EB_HISTORY_TURN_LO DEG(5.0f)
+#define EB_HISTORY_TURN_HI DEG(15.0f)
+#define EB_HISTORY_TURN_RATIO_LO 0.3f
+#define EB_HISTORY_TURN_RATIO_HI 0.6f
+/* Running sums are recomputed from the samples this often. */
+#define EB_HISTORY_RESUM_PUSHES 256
 /* A window less covered by usable samples than this is not a history yet. */
 #define EB_HISTORY_COVERAGE_LO 0.5f
 #define EB_HISTORY_COVERAGE_HI 0.8f
@@ -64,6 +83,12 @@ void eb_forward_history_reset(eb_forward_history_state *state, float yaw, bool h
 {
 	state->newest = EB_FORWARD_HISTORY_CAPACITY - 1;
 	state->count = 0;
+	state->oldest = 0;
+	state->span = 0.0f;
+	glm_vec3_zero(state->head_sum);
+	glm_vec3_zero(state->hands_sum);
+	state->head_covered = state->hands_covered = 0.0f;
+	state->pushes_since_sum = 0;
 	state->last_rate = 0.0f;
 	state->yaw = yaw;
 	state->has_yaw = has_yaw;
@@ -85,6 +110,37 @@ static void integrate(const vec3 value, bool ok, const vec3 older, bool older_ok
 	} else {
 		glm_vec3_scale((float *)value, dt, out_area);
 	}
+}
+
+static void add_sample(eb_forward_history_state *state, const eb_forward_sample *s, float sign)
+{
+	glm_vec3_muladds((float *)s->head_area, sign, state->head_sum);
+	glm_vec3_muladds((float *)s->hands_area, sign, state->hands_sum);
+	state->head_covered += s->head_ok ? sign * s->dt : 0.0f;
+	state->hands_covered += s->hands_ok ? sign * s->dt : 0.0f;
+}
+
+static void drop_oldest(eb_forward_history_state *state)
+{
+	const eb_forward_sample *s = &state->samples[state->oldest];
+	add_sample(state, s, -1.0f);
+	state->span -= s->dt;
+	state->oldest = (state->oldest + 1) % EB_FORWARD_HISTORY_CAPACITY;
+}
+
+/* The running sums again from the samples, so that rounding cannot pile up. */
+static void resum(eb_forward_history_state *state)
+{
+	glm_vec3_zero(state->head_sum);
+	glm_vec3_zero(state->hands_sum);
+	state->head_covered = state->hands_covered = state->span = 0.0f;
+	for (int i = state->oldest;; i = (i + 1) % EB_FORWARD_HISTORY_CAPACITY) {
+		add_sample(state, &state->samples[i], 1.0f);
+		state->span += state->samples[i].dt;
+		if (i == state->newest)
+			break;
+	}
+	state->pushes_since_sum = 0;
 }
 
 static void push(eb_forward_history_state *state, const eb_forward_frame *frame, float dt)
@@ -110,10 +166,21 @@ static void push(eb_forward_history_state *state, const eb_forward_frame *frame,
 	integrate(s.hands_dir, s.hands_ok, older ? older->hands_dir : s.hands_dir,
 	          older && older->hands_ok, dt, s.hands_area);
 
-	state->newest = (state->newest + 1) % EB_FORWARD_HISTORY_CAPACITY;
+	int slot = (state->newest + 1) % EB_FORWARD_HISTORY_CAPACITY;
+	if (state->count == EB_FORWARD_HISTORY_CAPACITY && slot == state->oldest)
+		drop_oldest(state); /* a window longer than the buffer: the buffer is the window */
+	state->newest = slot;
 	if (state->count < EB_FORWARD_HISTORY_CAPACITY)
 		state->count++;
-	state->samples[state->newest] = s;
+	state->samples[slot] = s;
+	add_sample(state, &s, 1.0f);
+	state->span += dt;
+	/* Drop samples while the rest still covers the window. */
+	while (state->oldest != state->newest &&
+	       state->span - state->samples[state->oldest].dt >= EB_FORWARD_WINDOW_SECONDS)
+		drop_oldest(state);
+	if (++state->pushes_since_sum >= EB_HISTORY_RESUM_PUSHES)
+		resum(state);
 }
 
 typedef struct window_means {
@@ -136,25 +203,20 @@ static float finish_mean(const vec3 sum, float covered, float window, vec3 out_m
  * counts with the part of its interval that is inside. */
 static void window_means_of(const eb_forward_history_state *state, window_means *out)
 {
-	float remaining = EB_FORWARD_WINDOW_SECONDS;
-	float head_covered = 0.0f, hands_covered = 0.0f;
-	vec3 head_sum = GLM_VEC3_ZERO_INIT, hands_sum = GLM_VEC3_ZERO_INIT;
-	int index = state->newest;
-	for (int i = 0; i < state->count && remaining > 0.0f; i++) {
-		const eb_forward_sample *s = &state->samples[index];
-		float w = glm_min(s->dt, remaining);
-		float part = w / s->dt;
-		remaining -= w;
-		glm_vec3_muladds((float *)s->head_area, part, head_sum);
-		glm_vec3_muladds((float *)s->hands_area, part, hands_sum);
-		head_covered += s->head_ok ? w : 0.0f;
-		hands_covered += s->hands_ok ? w : 0.0f;
-		index = (index + EB_FORWARD_HISTORY_CAPACITY - 1) % EB_FORWARD_HISTORY_CAPACITY;
-	}
+	const eb_forward_sample *oldest = &state->samples[state->oldest];
+	float outside = glm_max(state->span - EB_FORWARD_WINDOW_SECONDS, 0.0f);
+	float cut = outside / oldest->dt; /* share of the oldest interval outside */
+	vec3 head_sum, hands_sum;
+	glm_vec3_copy((float *)state->head_sum, head_sum);
+	glm_vec3_copy((float *)state->hands_sum, hands_sum);
+	glm_vec3_muladds((float *)oldest->head_area, -cut, head_sum);
+	glm_vec3_muladds((float *)oldest->hands_area, -cut, hands_sum);
+	float head_covered = state->head_covered - (oldest->head_ok ? outside : 0.0f);
+	float hands_covered = state->hands_covered - (oldest->hands_ok ? outside : 0.0f);
 	/* Above EB_FORWARD_HISTORY_CAPACITY / window Hz the full buffer is the window. */
 	float window = EB_FORWARD_WINDOW_SECONDS;
-	if (remaining > 0.0f && state->count == EB_FORWARD_HISTORY_CAPACITY)
-		window -= remaining;
+	if (state->count == EB_FORWARD_HISTORY_CAPACITY && state->span < window)
+		window = state->span;
 	out->head_cover = finish_mean(head_sum, head_covered, window, out->head);
 	out->hands_cover = finish_mean(hands_sum, hands_covered, window, out->hands);
 }
@@ -198,17 +260,17 @@ float eb_forward_history_step(eb_forward_history_state *state, const eb_forward_
 	const eb_forward_sample *newest = &state->samples[state->newest];
 	float head_stable = stability(newest->head_dir, mean_head, coverage,
 	                              EB_HISTORY_HEAD_STABLE_LO, EB_HISTORY_HEAD_STABLE_HI);
-	if (head_stable <= 0.0f) {
-		state->last_rate = 0.0f;
-		return state->yaw; /* case 1: head unstable, keep */
-	}
 	float head_yaw = eb_forward_yaw_of(mean_head);
 
 	/* Case 2 (hands unstable): rate_blend toward blend_target.
-	 * Case 3 (both stable): rate_head toward the head forward. */
+	 * Case 3 (both stable): rate_head toward the head forward.
+	 * Turning (head unstable, hands turning with it): rate_turn toward turn_target. */
 	float rate_blend = head_stable;
 	float blend_target = head_yaw;
 	float rate_head = 0.0f;
+	float rate_turn = 0.0f;
+	float turn_target = 0.0f;
+	float agreed_yaw = head_yaw;
 
 	float *mean_hands = means.hands;
 	float hands_coverage = frame->hands_ok ? means.hands_cover : 0.0f;
@@ -222,7 +284,8 @@ float eb_forward_history_step(eb_forward_history_state *state, const eb_forward_
 		                                  glm_vec3_dot(mean_head, mean_hands));
 		float hands_yaw = eb_forward_yaw_of(mean_hands);
 		float blended = head_yaw + 0.5f * side_known * eb_forward_wrap(hands_yaw - head_yaw);
-		blend_target = blended + agree * eb_forward_wrap(head_yaw - blended);
+		agreed_yaw = head_yaw + 0.5f * eb_forward_wrap(hands_yaw - head_yaw);
+		blend_target = blended + agree * eb_forward_wrap(agreed_yaw - blended);
 
 		float a_cross = line_angle(frame->head_dir, frame->hand_line);
 		float cross_ok = 1.0f - glm_smoothstep(EB_HISTORY_CROSS_LO, EB_HISTORY_CROSS_HI,
@@ -238,9 +301,26 @@ float eb_forward_history_step(eb_forward_history_state *state, const eb_forward_
 
 		rate_blend = head_stable * (1.0f - hands_stable);
 		rate_head = head_stable * hands_stable * checks;
+
+		/* A glance turns the head alone; reaching turns the hand line against
+		 * the head (the right hand forward turns it left); a body turn turns
+		 * both the same way by about as much. */
+		float head_turn = eb_forward_wrap(eb_forward_yaw_of(newest->head_dir) - head_yaw);
+		float hands_turn = eb_forward_wrap(eb_forward_yaw_of(newest->hands_dir) - hands_yaw);
+		float ratio = head_turn * hands_turn > 0.0f
+		                  ? glm_min(fabsf(head_turn), fabsf(hands_turn)) /
+		                        glm_max(fabsf(head_turn), fabsf(hands_turn))
+		                  : 0.0f;
+		float together = glm_smoothstep(EB_HISTORY_TURN_LO, EB_HISTORY_TURN_HI, fabsf(head_turn)) *
+		                 glm_smoothstep(EB_HISTORY_TURN_LO, EB_HISTORY_TURN_HI, fabsf(hands_turn)) *
+		                 glm_smoothstep(EB_HISTORY_TURN_RATIO_LO, EB_HISTORY_TURN_RATIO_HI, ratio);
+		rate_turn = (1.0f - head_stable) * together;
+		float newest_hands_yaw = eb_forward_yaw_of(newest->hands_dir);
+		float newest_head_yaw = eb_forward_yaw_of(newest->head_dir);
+		turn_target = newest_hands_yaw + 0.5f * eb_forward_wrap(newest_head_yaw - newest_hands_yaw);
 	}
 
-	float rate = rate_blend + rate_head;
+	float rate = rate_blend + rate_head + rate_turn;
 	/* The rates are the lag's speed at this instant; over the step it went
 	 * from the last one to this one (trapezoid again, for the same reason). */
 	float step_rate = 0.5f * (rate + state->last_rate);
@@ -248,7 +328,8 @@ float eb_forward_history_step(eb_forward_history_state *state, const eb_forward_
 	if (!(rate > 1e-4f))
 		return state->yaw;
 	float delta = (rate_blend * eb_forward_wrap(blend_target - state->yaw) +
-	               rate_head * eb_forward_wrap(head_yaw - state->yaw)) / rate;
+	               rate_head * eb_forward_wrap(agreed_yaw - state->yaw) +
+	               rate_turn * eb_forward_wrap(turn_target - state->yaw)) / rate;
 	float alpha = 1.0f - expf(-step_rate * dt / EB_HISTORY_TIME_CONSTANT);
 	state->yaw = eb_forward_wrap(state->yaw + alpha * delta);
 	return state->yaw;

@@ -31,6 +31,13 @@ typedef struct eb_forward_history_state {
 	eb_forward_sample samples[EB_FORWARD_HISTORY_CAPACITY];
 	int newest; /* index of the newest sample */
 	int count;  /* samples stored, <= capacity */
+	/* The window is the samples oldest..newest; the oldest may stick out of
+	 * it. Running sums over them (recomputed now and then against drift). */
+	int oldest;
+	float span;        /* summed dt, oldest..newest */
+	vec3 head_sum, hands_sum;          /* summed areas */
+	float head_covered, hands_covered; /* summed dt of usable samples */
+	int pushes_since_sum;
 	float last_rate; /* the lag's rate at the previous step */
 	float yaw;
 	bool has_yaw;

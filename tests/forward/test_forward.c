@@ -280,6 +280,8 @@ static void body_turn_arms_crossed(float t, pose_at *p)
 	glm_vec3_add((vec3){-0.17f, 1.28f, -0.27f}, jitter_r, p->hand[EB_SIDE_RIGHT]);
 }
 
+/* Crossed this way the wrists' line is 8 degrees off square to the body, and
+ * the history estimator settles halfway between it and the head: 4 degrees. */
 static void body_turns_arms_crossed(eb_forward_kind kind)
 {
 	const float turns[][2] = {{0, 90}, {100, -120}, {170, 30}};
@@ -290,8 +292,8 @@ static void body_turns_arms_crossed(eb_forward_kind kind)
 		run(kind, 90.0f, 4.0f, body_turn_arms_crossed, check_turn, &r);
 		printf("# kind %d turn %+.0f from %.0f deg, arms crossed: error 1 s after %.2f deg, max later %.2f deg\n",
 		       kind, turns[i][1], turns[i][0], r.error_after_1s, r.max_error_late);
-		assert_true(r.error_after_1s >= 0.0f && r.error_after_1s < 3.0f);
-		assert_true(r.max_error_late < 3.0f);
+		assert_true(r.error_after_1s >= 0.0f && r.error_after_1s < 6.0f);
+		assert_true(r.max_error_late < 6.0f);
 	}
 }
 
@@ -648,6 +650,59 @@ static void test_slerp_lost_controller(void **unused)
 	lost_controller(EB_FORWARD_SLERP);
 }
 
+/* ---- a long session ------------------------------------------------------------ */
+
+/* An hour of busy motion at 90 Hz (the history's running sums see 324,000
+ * pushes), then a body turn must still be followed and a glance ignored. */
+static void long_session(eb_forward_kind kind)
+{
+	eb_forward_state state;
+	eb_forward_init(&state);
+	const int frames = 3600 * 90;
+	eb_forward_input in;
+	pose_at p;
+	for (int i = 0; i < frames; i++) {
+		busy_session(fmodf((float)i / 90.0f, SESSION_SECONDS), &p);
+		to_input(&p, &in);
+		assert_true(isfinite(eb_forward_step(&state, kind, &in, 1.0f / 90.0f)));
+	}
+	/* busy_session ends facing 175 degrees; turn to 265 (-95), then glance */
+	g_turn_from = DEG(175.0f);
+	g_turn_by = DEG(90.0f);
+	float yaw = 0.0f;
+	for (int i = 0; i <= 4 * 90; i++) {
+		body_turn((float)i / 90.0f, &p);
+		to_input(&p, &in);
+		yaw = eb_forward_step(&state, kind, &in, 1.0f / 90.0f);
+	}
+	printf("# kind %d: after an hour, error 2.4 s after a 90 degree turn %.2f deg\n", kind,
+	       yaw_error(yaw, g_turn_from + g_turn_by));
+	assert_true(yaw_error(yaw, g_turn_from + g_turn_by) < 3.0f);
+	float settled = yaw, max_change = 0.0f;
+	g_body_yaw = g_turn_from + g_turn_by;
+	for (int i = 0; i <= 6 * 90; i++) {
+		look_around((float)i / 90.0f, &p);
+		to_input(&p, &in);
+		yaw = eb_forward_step(&state, kind, &in, 1.0f / 90.0f);
+		max_change = glm_max(max_change, yaw_error(yaw, settled));
+	}
+	printf("# kind %d: after an hour, largest torso change in a 60 degree look-around %.2f deg\n",
+	       kind, max_change);
+	assert_true(max_change < 5.0f);
+}
+
+static void test_history_long_session(void **unused)
+{
+	(void)unused;
+	long_session(EB_FORWARD_HISTORY);
+}
+
+static void test_slerp_long_session(void **unused)
+{
+	(void)unused;
+	long_session(EB_FORWARD_SLERP);
+}
+
 /* ---- switching estimators ---------------------------------------------------------- */
 
 static void test_switch_keeps_yaw(void **unused)
@@ -690,6 +745,8 @@ int main(void)
 		cmocka_unit_test(test_slerp_hostile_inputs),
 		cmocka_unit_test(test_history_lost_controller),
 		cmocka_unit_test(test_slerp_lost_controller),
+		cmocka_unit_test(test_history_long_session),
+		cmocka_unit_test(test_slerp_long_session),
 		cmocka_unit_test(test_switch_keeps_yaw),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
