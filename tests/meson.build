@@ -92,6 +92,11 @@ test('replay_runtime', executable('test_replay_runtime', 'replay/test_runtime.c'
     dependencies: [embody_trace_dep, openxr_loader_dep, cglm_dep, cmocka_dep]),
   env: replay_env, depends: replay_runtime,
   suite: 'replay', timeout: 60)
+test('replay_client', executable('test_replay_client', 'replay/test_client.c',
+    replay_make_trace,
+    dependencies: [embody_trace_dep, cjson_dep, cglm_dep, cmocka_dep]),
+  args: [embody_client_exe], env: replay_env, depends: replay_runtime,
+  suite: 'replay', timeout: 120)
 
 # --- bvh2trace [bvh area]
 bvh_synth = files('bvh/bvh_synth.c')
@@ -102,6 +107,11 @@ test('bvh_parse', executable('test_bvh_parse', 'bvh/test_bvh_parse.c', bvh_synth
 test('bvh_convert', executable('test_bvh_convert', 'bvh/test_bvh_convert.c', bvh_synth,
     dependencies: [embody_bvh_dep, cmocka_dep], c_args: bvh_test_args),
   suite: 'bvh', timeout: 120)
+test('bvh_bundled', executable('test_bvh_bundled', 'bvh/test_bvh_bundled.c',
+    dependencies: [embody_bvh_dep, cmocka_dep],
+    c_args: bvh_test_args + ['-DBUNDLED_TRACE="' + meson.current_source_dir() /
+                             'data/cmu_01_01_short.trace.json"']),
+  suite: 'bvh')
 test('bvh_fuzz_parse', executable('fuzz_bvh', 'bvh/fuzz_bvh.c', 'bvh/fuzz_bvh_driver.c',
     dependencies: [embody_bvh_dep]),
   args: ['-n', '20000', meson.current_source_dir() / 'bvh/corpus'],
@@ -164,4 +174,13 @@ if cairo_dep.found()
       dependencies: [embody_shm_reader_dep, cairo_dep, cmocka_dep]),
     args: [embody_dump_exe, embody_view_exe, meson.current_source_dir() / 'shm' / 'data'],
     suite: 'shm', timeout: 60)
+endif
+if cairo_dep.found() and is_variable('embody_client_exe') and is_variable('bvh2trace_exe')
+  test('shm_stack_dump', find_program('bash'),
+    args: [files('shm/test_stack_dump.sh'), embody_client_exe, embody_dump_exe, embody_view_exe,
+      bvh2trace_exe,
+      meson.project_build_root() / 'tools' / 'replay-runtime' / 'embody_replay_runtime.json',
+      meson.project_build_root() / 'manifest'],
+    depends: [embody_layer, replay_runtime],
+    suite: 'shm', timeout: 120)
 endif
