@@ -458,20 +458,21 @@ static void place_tpose(converter *c)
 			glm_vec3_add(c->tpose.position[i], delta, c->tpose.position[i]);
 }
 
-static float round_to(float v, float unit)
+/* The float nearest to v rounded to `decimals`, so that it prints short. */
+static float round_to(float v, double per_unit)
 {
-	return roundf(v / unit) * unit;
+	return (float)(round((double)v * per_unit) / per_unit);
 }
 
 static void round_pose(eb_pose *p, int decimals)
 {
 	if (decimals <= 0)
 		return;
-	float unit = powf(10.0f, (float)-decimals);
+	double per_unit = pow(10.0, decimals);
 	for (int i = 0; i < 3; i++)
-		p->position[i] = round_to(p->position[i], unit);
+		p->position[i] = round_to(p->position[i], per_unit);
 	for (int i = 0; i < 4; i++)
-		p->orientation[i] = round_to(p->orientation[i], unit * 0.1f);
+		p->orientation[i] = round_to(p->orientation[i], per_unit);
 }
 
 /* One trace frame from world poses of the file's joints. */

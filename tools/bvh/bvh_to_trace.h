@@ -49,8 +49,8 @@ typedef struct bvh_convert_options {
 	double start;                         /* clip seconds skipped, default 0 */
 	double duration;                      /* clip seconds converted; 0 = to the end */
 	bool calibration;                     /* prepend the calibration segment, default true */
-	int decimals;                         /* > 0: positions rounded to this many decimals,
-	                                         quaternion components to one more */
+	int decimals;                         /* > 0: positions (metres) and quaternion
+	                                         components rounded to this many decimals */
 	eb_pose head_to_view;                 /* P_head_view; default the inverse of
 	                                         eb_config's view_to_head */
 	eb_pose wrist_to_grip[EB_SIDE_COUNT]; /* P_wrist_grip; default the inverse of
