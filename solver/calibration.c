@@ -31,13 +31,8 @@ static bool button_valid(eb_button button)
 	return (int)button >= 0 && (int)button < EB_BUTTON_COUNT;
 }
 
-static void edge_arm(eb_button_edge *edge)
-{
-	edge->held = false;
-	edge->released_seconds = EB_CALIBRATION_DEBOUNCE_SECONDS;
-}
-
-/* After a remap the new button may already be held: wait for its release. */
+/* At start and after a remap the button may already be held (say, from
+ * clicking through the application's menu): it must be released first. */
 static void edge_disarm(eb_button_edge *edge)
 {
 	edge->held = true;
@@ -128,8 +123,8 @@ void eb_calibration_init(eb_calibration *calibration, const eb_calibration_confi
 	calibration->body = sanitize_body(body);
 	calibration->calibrated = calibrated;
 	calibration->state = idle_state(calibration);
-	edge_arm(&calibration->advance);
-	edge_arm(&calibration->cancel);
+	edge_disarm(&calibration->advance);
+	edge_disarm(&calibration->cancel);
 	eb_calibration_capture_clear(&calibration->capture);
 }
 

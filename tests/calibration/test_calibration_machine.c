@@ -24,13 +24,22 @@ typedef struct rig {
 	eb_body fitted;
 } rig;
 
-static void rig_init(rig *r, const eb_body *user)
+static void rig_init_raw(rig *r, const eb_body *user)
 {
 	memset(r, 0, sizeof(*r));
 	eb_calibration_init(&r->cal, NULL, NULL, false);
 	eb_tpose t;
 	ebt_tpose(user, YAW, ORIGIN, &t);
 	ebt_frame_from_tpose(&t, &r->frame);
+}
+
+static void run(rig *r, float seconds);
+
+/* As a user arrives: a moment with no button held. */
+static void rig_init(rig *r, const eb_body *user)
+{
+	rig_init_raw(r, user);
+	run(r, 0.1f);
 }
 
 static void step(rig *r, float dt)
@@ -520,7 +529,7 @@ static void event_overflow_keeps_the_newest(void **state)
 	assert_int_equal(popped, EB_CALIBRATION_EVENT_CAPACITY);
 	assert_int_equal(last.state, EB_CALIBRATION_PROMPTING);
 	assert_int_equal(last.previous, EB_CALIBRATION_CANCELLED);
-	assert_float_equal(last.time, (changes - 1) * DT, 1e-4);
+	assert_float_equal(last.time, r.time - DT, 1e-4);
 }
 
 static void buttons_are_configurable(void **state)
@@ -577,12 +586,13 @@ static void hostile_steps_are_tolerated(void **state)
 	rig r;
 	rig_init(&r, &(eb_body){1.75f, 1.75f});
 	eb_body body;
+	double before = r.cal.time;
 	assert_false(eb_calibration_step(&r.cal, NULL, NULL, NULL, DT, &body));
 	assert_false(eb_calibration_step(&r.cal, &r.frame.input, (const vec3 *)r.frame.wrist,
 	                                 r.frame.wrist_valid, NAN, &body));
 	assert_false(eb_calibration_step(&r.cal, &r.frame.input, (const vec3 *)r.frame.wrist,
 	                                 r.frame.wrist_valid, -5.0f, &body));
-	assert_float_equal(r.cal.time, DT, 1e-6);
+	assert_float_equal(r.cal.time - before, DT, 1e-6); /* bad dt counts as 0 */
 	to_capturing(&r);
 	drain(&r);
 	/* One 10 s hitch does not count as 0.5 s of holding still. */
@@ -637,6 +647,21 @@ static void brief_tracking_gaps_are_skipped(void **state)
 	assert_int_equal(r.fits, 1);
 }
 
+static void button_held_at_start_does_not_press(void **state)
+{
+	(void)state;
+	rig r;
+	rig_init_raw(&r, &(eb_body){1.75f, 1.75f});
+	r.frame.input.buttons[EB_BUTTON_RIGHT_A] = true; /* still down from the app's menu */
+	run(&r, 1.0f);
+	expect_no_event(&r);
+	r.frame.input.buttons[EB_BUTTON_RIGHT_A] = false;
+	run(&r, 0.1f);
+	press(&r, EB_BUTTON_RIGHT_A);
+	expect_event(&r, EB_CALIBRATION_PROMPTING, EB_CALIBRATION_IDLE_UNCALIBRATED,
+	             EB_CALIBRATION_REASON_USER_REQUEST);
+}
+
 static void init_takes_the_given_body(void **state)
 {
 	(void)state;
@@ -671,6 +696,7 @@ int main(void)
 		cmocka_unit_test(buttons_are_configurable),
 		cmocka_unit_test(hostile_steps_are_tolerated),
 		cmocka_unit_test(brief_tracking_gaps_are_skipped),
+		cmocka_unit_test(button_held_at_start_does_not_press),
 		cmocka_unit_test(init_takes_the_given_body),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
