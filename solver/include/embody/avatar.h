@@ -178,7 +178,10 @@ void eb_avatar_destroy(eb_avatar *avatar);
 /* Takes effect at the next step; a solver switch blends over solver_blend_seconds. */
 void eb_avatar_set_config(eb_avatar *avatar, const eb_config *config);
 
-/* Fits the skeleton to a body (increments the skeleton-changed counter). */
+/* Fits the skeleton to a body (increments the skeleton-changed counter when it
+ * changes). A manual override through calibration: zero or implausible fields
+ * keep the current value, an EB_CALIBRATION_REASON_OVERRIDE event follows, and
+ * config.body_override still wins. */
 void eb_avatar_set_body(eb_avatar *avatar, const eb_body *body);
 
 /* One frame. dt is seconds since the previous step; bad input is tolerated. */
