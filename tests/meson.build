@@ -86,6 +86,8 @@ replay_env = environment()
 replay_env.set('XR_RUNTIME_JSON',
   meson.project_build_root() / 'tools/replay-runtime/embody_replay_runtime.json')
 replay_env.set('XR_ENABLE_API_LAYERS', '')
+replay_env.set('LSAN_OPTIONS',
+  'suppressions=' + meson.current_source_dir() / 'replay/lsan.supp')
 replay_make_trace = files('replay/make_trace.c')
 test('replay_runtime', executable('test_replay_runtime', 'replay/test_runtime.c',
     replay_make_trace,
@@ -97,6 +99,12 @@ test('replay_client', executable('test_replay_client', 'replay/test_client.c',
     dependencies: [embody_trace_dep, cjson_dep, cglm_dep, cmocka_dep]),
   args: [embody_client_exe], env: replay_env, depends: replay_runtime,
   suite: 'replay', timeout: 120)
+test('replay_runtime_direct', executable('test_replay_runtime_direct',
+    'replay/test_runtime_direct.c', replay_make_trace,
+    include_directories: include_directories('../layer'),
+    dependencies: [embody_trace_dep, openxr_headers_dep, dl_dep, cmocka_dep]),
+  args: [replay_runtime.full_path()], depends: replay_runtime,
+  suite: 'replay', timeout: 60)
 
 # --- bvh2trace [bvh area]
 bvh_synth = files('bvh/bvh_synth.c')
@@ -138,6 +146,7 @@ test('layer_stack', executable('test_layer_stack', 'layer/test_stack.c', 'layer/
   args: [meson.project_build_root() / 'tools' / 'replay-runtime' / 'embody_replay_runtime.json',
     meson.project_build_root() / 'manifest', layer_implicit_manifest],
   depends: [embody_layer, replay_runtime],
+  env: {'LSAN_OPTIONS': 'suppressions=' + meson.current_source_dir() / 'layer' / 'lsan.supp'},
   suite: 'layer', timeout: 300, is_parallel: false)
 if add_languages('cpp', required: false, native: false)
   test('layer_header_cpp', executable('test_layer_header_cpp', 'layer/header_cpp.cpp',
