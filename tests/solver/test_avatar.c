@@ -248,6 +248,72 @@ test_elbow_bends_toward_the_pole(void **state)
 	eb_avatar_destroy(a);
 }
 
+static float
+angle_between(const versor a, const versor b)
+{
+	float d = fabsf(glm_quat_dot((float *)a, (float *)b));
+	return 2.0f * acosf(fminf(d, 1.0f));
+}
+
+/* The hand joint takes the controller's orientation (through grip_to_wrist), for
+ * both hands: over the scripted motion, and when the wrist rolls the controller
+ * ±80° about the forearm with the hand held out in front, beside or across. */
+static void
+test_hand_follows_the_controller(void **state)
+{
+	(void)state;
+	eb_config c;
+	eb_avatar *a = make_avatar(EB_ARM_SOLVER_TWO_BONE, EB_FORWARD_HISTORY, &c);
+	float worst = 0.0f;
+	for (int f = 0; f < 90 * 30; f++) {
+		eb_input in;
+		ebt_scripted_motion(f / 90.0, NULL, &c, &in);
+		eb_avatar_step(a, &in, 1.0f / 90.0f);
+		for (int side = 0; side < EB_SIDE_COUNT; side++) {
+			eb_pose w;
+			eb_pose_compose(&in.grip[side], &c.grip_to_wrist[side], &w);
+			eb_joint hj = side == EB_SIDE_LEFT ? EB_JOINT_LEFT_HAND : EB_JOINT_RIGHT_HAND;
+			float e = angle_between(w.orientation, eb_avatar_joints(a)[hj].pose.orientation);
+			if (e > worst)
+				worst = e;
+		}
+	}
+	printf("# scripted motion: hand within %.2f° of the controller\n", glm_deg(worst));
+	assert_true(worst < glm_rad(1.0f));
+
+	const vec3 places[3] = {{0.25f, HEAD_HEIGHT - 0.35f, -0.40f},  /* in front */
+	                        {0.55f, HEAD_HEIGHT - 0.30f, -0.15f},  /* out to the side */
+	                        {-0.10f, HEAD_HEIGHT - 0.35f, -0.35f}}; /* across the body */
+	worst = 0.0f;
+	for (int side = 0; side < EB_SIDE_COUNT; side++) {
+		const float out = side == EB_SIDE_LEFT ? -1.0f : 1.0f;
+		eb_joint hj = side == EB_SIDE_LEFT ? EB_JOINT_LEFT_HAND : EB_JOINT_RIGHT_HAND;
+		for (int p = 0; p < 3; p++) {
+			vec3 place = {out * places[p][0], places[p][1], places[p][2]};
+			for (int r = -80; r <= 80; r += 20) {
+				eb_input in;
+				tu_standing(&in, &c, 0.0f, HEAD_HEIGHT);
+				versor grip, roll, g;
+				tu_grip_orientation(0.0f, grip);
+				/* Roll about the forearm, which points forward in the neutral hold. */
+				glm_quatv(roll, glm_rad((float)r), (vec3){0.0f, 0.0f, -1.0f});
+				glm_quat_mul(roll, grip, g);
+				tu_set_wrist(&in, &c, (eb_side)side, place, g);
+				for (int f = 0; f < 3; f++)
+					eb_avatar_step(a, &in, 1.0f / 90.0f);
+				eb_pose w;
+				eb_pose_compose(&in.grip[side], &c.grip_to_wrist[side], &w);
+				float e = angle_between(w.orientation, eb_avatar_joints(a)[hj].pose.orientation);
+				if (e > worst)
+					worst = e;
+			}
+		}
+	}
+	printf("# wrist roll ±80°: hand within %.2f° of the controller\n", glm_deg(worst));
+	assert_true(worst < glm_rad(1.0f));
+	eb_avatar_destroy(a);
+}
+
 static void
 turn_head_only(eb_forward_kind kind)
 {
@@ -778,6 +844,7 @@ main(void)
 		cmocka_unit_test(test_wrist_reaches_every_reachable_target),
 		cmocka_unit_test(test_wrist_on_target_through_the_scripted_motion),
 		cmocka_unit_test(test_elbow_bends_toward_the_pole),
+		cmocka_unit_test(test_hand_follows_the_controller),
 		cmocka_unit_test(test_head_only_turn_keeps_the_torso_history),
 		cmocka_unit_test(test_crouch_lowers_hips_not_arms),
 		cmocka_unit_test(test_looking_down_does_not_push_the_chest_forward),
