@@ -184,7 +184,13 @@ void eb_quat_slerp_short(versor from, versor to, float t, versor out_q)
 	glm_quat_copy(to, target);
 	if (glm_quat_dot(from, target) < 0.0f)
 		glm_vec4_negate(target);
-	glm_quat_slerp(from, target, t, out_q);
+	/* glm_quat_slerp returns `from` unchanged once the dot product rounds to
+	 * 1 (turns below ~0.02 deg), which would stall a filter short of its
+	 * goal; for close quaternions normalised lerp is exact enough */
+	if (glm_quat_dot(from, target) > 0.9995f)
+		glm_quat_lerp(from, target, t, out_q);
+	else
+		glm_quat_slerp(from, target, t, out_q);
 	glm_quat_normalize(out_q);
 }
 

@@ -66,12 +66,16 @@ test('calibration_fuzz_profile',
 
 # --- arm solvers [ik area]
 ik_helpers = files('ik/ik_helpers.c')
-foreach t : ['two_bone', 'iterative']
+foreach t : ['two_bone', 'iterative', 'switch', 'joint_limits']
   test('ik_' + t,
     executable('test_ik_' + t, 'ik/test_' + t + '.c', ik_helpers,
       dependencies: [solver_dep, cmocka_dep]),
     suite: 'ik')
 endforeach
+ik_soak = executable('test_ik_soak', 'ik/test_soak.c', ik_helpers,
+  dependencies: [solver_dep, cmocka_dep])
+test('ik_soak_short', ik_soak, args: ['20000'], suite: 'ik')
+test('ik_soak', ik_soak, args: ['1000000'], suite: 'ik-soak', timeout: 900)
 
 # --- trace, replay runtime, client [replay area]
 test('replay_trace', executable('test_replay_trace', 'replay/test_trace.c',
