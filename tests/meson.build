@@ -124,6 +124,9 @@ test('bvh_bundled', executable('test_bvh_bundled', 'bvh/test_bvh_bundled.c',
     c_args: bvh_test_args + ['-DBUNDLED_TRACE="' + meson.current_source_dir() /
                              'data/cmu_01_01_short.trace.json"']),
   suite: 'bvh')
+test('bvh2trace_cli', find_program('sh'),
+  args: [files('bvh/test_bvh2trace_cli.sh'), bvh2trace_exe, meson.current_source_dir() / 'bvh/corpus'],
+  suite: 'bvh')
 test('bvh_fuzz_parse', executable('fuzz_bvh', 'bvh/fuzz_bvh.c', 'bvh/fuzz_bvh_driver.c',
     dependencies: [embody_bvh_dep]),
   args: ['-n', '20000', meson.current_source_dir() / 'bvh/corpus'],

@@ -36,6 +36,17 @@ static bool number(const char *option, const char *text, double *out)
 	return true;
 }
 
+static bool takes_a_value(const char *option)
+{
+	static const char *const options[] = {"-o", "--map", "--source", "--licence", "--license",
+	                                      "--description", "--units", "--rate", "--scale",
+	                                      "--start", "--duration", "--decimals"};
+	for (size_t i = 0; i < sizeof(options) / sizeof(options[0]); i++)
+		if (strcmp(option, options[i]) == 0)
+			return true;
+	return false;
+}
+
 int main(int argc, char **argv)
 {
 	const char *in = NULL, *out = NULL, *map = NULL;
@@ -52,6 +63,10 @@ int main(int argc, char **argv)
 		} else if (strcmp(a, "--no-calibration") == 0) {
 			options.calibration = false;
 			takes_value = false;
+		} else if (a[0] == '-' && !takes_a_value(a)) {
+			fprintf(stderr, "bvh2trace: unknown option %s\n", a);
+			usage(stderr);
+			return 2;
 		} else if (a[0] == '-' && value == NULL) {
 			fprintf(stderr, "bvh2trace: %s needs a value\n", a);
 			return 2;
@@ -90,10 +105,6 @@ int main(int argc, char **argv)
 				fprintf(stderr, "bvh2trace: --decimals is a whole number from 0 to 9\n");
 				return 2;
 			}
-		} else if (a[0] == '-') {
-			fprintf(stderr, "bvh2trace: unknown option %s\n", a);
-			usage(stderr);
-			return 2;
 		} else if (in == NULL) {
 			in = a;
 			takes_value = false;
