@@ -33,14 +33,34 @@ test('monado_feed', executable('test_monado_feed',
   suite: 'monado-feed')
 
 # The monado suite: SKIPPED (exit 77, with the reason) unless MONADO_RUNTIME_JSON
-# names Monado's runtime manifest; see docs/monado.md [forward area]
-monado_suite_args = ['--feeder', monado_feed_exe,
-  '--layer-manifests', meson.project_build_root() / 'manifest']
-if is_variable('embody_client_exe')
-  monado_suite_args += ['--client', get_variable('embody_client_exe')]
-endif
+# names Monado's runtime manifest; see docs/monado.md. Its checks are tried on
+# replay-runtime output in the monado-feed suite. [forward area]
+monado_check_exe = executable('monado_check', 'monado/monado_check.c',
+  dependencies: [cjson_dep, m_dep])
+replay_runtime_manifest = meson.project_build_root() / 'tools' / 'replay-runtime' / 'embody_replay_runtime.json'
+monado_suite_args = ['--feeder', monado_feed_exe, '--check', monado_check_exe,
+  '--layer-manifests', meson.project_build_root() / 'manifest',
+  '--replay-runtime', replay_runtime_manifest]
+monado_suite_depends = []
+foreach pair : [['--client', 'embody_client_exe'], ['--dump', 'embody_dump_exe'],
+                ['--bvh2trace', 'bvh2trace_exe']]
+  if is_variable(pair[1])
+    monado_suite_args += [pair[0], get_variable(pair[1])]
+  endif
+endforeach
+foreach name : ['embody_layer', 'replay_runtime']
+  if is_variable(name)
+    monado_suite_depends += get_variable(name)
+  endif
+endforeach
 test('monado', find_program('monado/monado_suite.sh'), args: monado_suite_args,
-  suite: 'monado', is_parallel: false, timeout: 180)
+  depends: monado_suite_depends, suite: 'monado', is_parallel: false, timeout: 300)
+if is_variable('embody_client_exe') and is_variable('embody_dump_exe') and is_variable('bvh2trace_exe')
+  test('monado_check', find_program('monado/test_monado_check.sh'),
+    args: [monado_check_exe, embody_client_exe, embody_dump_exe, bvh2trace_exe,
+      replay_runtime_manifest, meson.project_build_root() / 'manifest'],
+    depends: monado_suite_depends, suite: 'monado-feed', timeout: 120)
+endif
 
 # --- calibration and profile [calibration area]
 calibration_synth = files('calibration/tpose_synth.c')

@@ -5,27 +5,39 @@
 #
 # Without MONADO_RUNTIME_JSON this reports SKIPPED (exit 77) and says why: it
 # never passes without having run. With it, and only then, it:
-#   1. enters a private network namespace with loopback alone (unshare -r -n),
-#      because Monado's remote hub listens on every interface;
-#   2. remote driver: writes a config_v0.json for the remote driver into a
-#      private XDG_CONFIG_HOME, starts monado-service with the null compositor,
-#      feeds the bundled trace with monado-feed (--loop), and runs the embody
-#      client with the layer on Monado, polling its output until the expected
-#      state appears (Monado delivers the newest packet a frame or so later);
-#   3. simulated devices: the same client on SIMULATED_ENABLE=1 with simple
-#      controllers: a plausible skeleton, no error from the layer, and the
-#      application's own input unchanged.
+#   1. enters a private network namespace with loopback alone (unshare -n, or
+#      -r -n unprivileged), because Monado's remote hub listens on every
+#      interface and obeys whoever connects;
+#   2. converts CMU 01_01 (assimp-testmodels) with bvh2trace: a T-pose
+#      calibration with two A presses, then 3 s of walking;
+#   3. reference: plays that trace on embody's own replay runtime with the
+#      client and the layer, and reads the published avatar with embody-dump;
+#   4. remote driver: starts monado-service with the null compositor and the
+#      remote driver, starts the client with the layer, and once its session
+#      publishes, feeds the trace with monado-feed; the avatar read with
+#      embody-dump must become active, finish calibration (the A presses
+#      travel through Monado's Index-as-Touch bindings) and fit a body within
+#      5 cm of the reference run's (Monado delivers the newest packet a frame
+#      or so late; the capture averages over that);
+#   5. simulated devices: the client without and with the layer on
+#      SIMULATED_ENABLE=1 with simple controllers: the application's own
+#      actions and grip locations are the same, the avatar is active with the
+#      head near 1.6 m and the wrists near the still controllers, and the
+#      layer logs no error.
 #
 # Honesty note: Monado is not packaged for Debian bookworm, so this script has
-# only ever run here in its skipping form. Parts 2 and 3 follow Monado 25.x's
-# documented behaviour but have not been run against a Monado build.
+# only run here in its skipping form; parts 1 and 4-5 follow Monado 25.x's
+# documented behaviour (docs/monado.md) but have not been run against a
+# Monado build. The checks themselves (monado_check) are tested on replay
+# runtime output in the monado-feed suite.
 #
-# Options (meson passes them):
-#   --feeder PATH           tools/monado-feed
-#   --client PATH           the embody client (absent until it is built)
-#   --layer-manifests DIR   the build tree's manifest directory
-#   --trace PATH            the bundled trace to feed
+# A headless client on Monado must not run the xrWaitFrame/xrBeginFrame/
+# xrEndFrame loop (xrBeginFrame fails there) and takes its times from
+# xrConvertTimespecTimeToTimeKHR. The client's option for that is
+# $client_headless below; without it this suite fails and says so.
 set -eu
+
+client_headless=--no-frame-loop
 
 skip() { echo "SKIPPED: $*"; exit 77; }
 fail() { echo "FAIL: $*" >&2; exit 1; }
@@ -36,49 +48,89 @@ if [ -z "${MONADO_RUNTIME_JSON:-}" ]; then
 	     "Debian bookworm, see docs/monado.md"
 fi
 
-feeder= client= manifests= trace=
+command -v unshare >/dev/null || fail "unshare (util-linux) is needed for a private network namespace"
+command -v ip >/dev/null || fail "ip (iproute2) is needed to bring loopback up in the namespace"
+
+# 1. Re-enter in a private network namespace.
+if [ -z "${EMBODY_MONADO_NETNS:-}" ]; then
+	if [ "$(id -u)" = 0 ]; then
+		EMBODY_MONADO_NETNS=1 exec unshare -n "$0" "$@"
+	fi
+	EMBODY_MONADO_NETNS=1 exec unshare -r -n "$0" "$@"
+fi
+ip link set lo up || fail "cannot bring loopback up inside the namespace"
+if ip -o link show | grep -v ': lo:' | grep -q .; then
+	fail "the namespace has interfaces besides loopback; refusing to start the remote hub"
+fi
+
+feeder='' client='' dump='' bvh2trace='' check='' manifests='' replay=''
+bvh=/usr/share/assimp/models/BVH/01_01.bvh
 while [ $# -gt 0 ]; do
 	case "$1" in
-	--feeder) feeder=$2; shift 2 ;;
-	--client) client=$2; shift 2 ;;
-	--layer-manifests) manifests=$2; shift 2 ;;
-	--trace) trace=$2; shift 2 ;;
+	--feeder) feeder=$2 ;;
+	--client) client=$2 ;;
+	--dump) dump=$2 ;;
+	--bvh2trace) bvh2trace=$2 ;;
+	--check) check=$2 ;;
+	--layer-manifests) manifests=$2 ;;
+	--replay-runtime) replay=$2 ;;
 	*) fail "unknown option $1" ;;
 	esac
+	shift 2
 done
 
 # From here on the user asked for the Monado suite: a missing piece is a
 # failure with a message, not a skip.
 [ -f "$MONADO_RUNTIME_JSON" ] || fail "MONADO_RUNTIME_JSON=$MONADO_RUNTIME_JSON is not a file"
-[ -x "$feeder" ] || fail "monado-feed not given or not built (--feeder '$feeder')"
-[ -n "$client" ] && [ -x "$client" ] || fail "the embody client is not built (--client '$client'): the suite needs it"
+for tool in "$feeder" "$client" "$dump" "$bvh2trace" "$check"; do
+	if [ -z "$tool" ] || [ ! -x "$tool" ]; then
+		fail "a tool the suite needs is not built: '$tool' (monado-feed, embody-client, embody-dump, bvh2trace, monado_check)"
+	fi
+done
 [ -d "$manifests" ] || fail "layer manifest directory missing (--layer-manifests '$manifests')"
-[ -f "$trace" ] || fail "bundled trace missing (--trace '$trace')"
-command -v unshare >/dev/null || fail "unshare (util-linux) is needed for a private network namespace"
-command -v ip >/dev/null || fail "ip (iproute2) is needed to bring loopback up in the namespace"
-
-# 1. Re-enter in a private network namespace (as root: -n alone is enough).
-if [ -z "${EMBODY_MONADO_NETNS:-}" ]; then
-	if [ "$(id -u)" = 0 ]; then ns="-n"; else ns="-r -n"; fi
-	EMBODY_MONADO_NETNS=1 exec unshare $ns "$0" --feeder "$feeder" --client "$client" \
-		--layer-manifests "$manifests" --trace "$trace"
-fi
-ip link set lo up || fail "cannot bring loopback up inside the namespace"
-if ip -o link show | grep -v ' lo:' | grep -q .; then
-	fail "the namespace has interfaces besides loopback; refusing to start the remote hub"
-fi
-
+[ -f "$replay" ] || fail "replay runtime manifest missing (--replay-runtime '$replay')"
+[ -r "$bvh" ] || fail "$bvh is missing (Debian package assimp-testmodels)"
+"$client" --help 2>&1 | grep -q -- "$client_headless" ||
+	fail "embody-client has no $client_headless option: it cannot run headless on Monado" \
+	     "(xrBeginFrame fails there; issue 9)"
 work=$(mktemp -d /tmp/embody-monado-XXXXXX)
 pids=
-cleanup() {
+stop_all() {
 	for p in $pids; do kill "$p" 2>/dev/null || true; done
-	wait 2>/dev/null || true
-	rm -rf "$work"
+	for p in $pids; do wait "$p" 2>/dev/null || true; done
+	pids=
 }
-trap cleanup EXIT INT TERM
+trap 'stop_all; rm -rf "$work"' EXIT INT TERM
 
-# monado-service: $MONADO_SERVICE, next to the runtime (bin/ beside share/ or
-# lib/), or on PATH; none means a Monado built to run in-process.
+export XDG_RUNTIME_DIR="$work/run"    # Monado's IPC socket, away from a running service
+export XDG_CONFIG_HOME="$work/config" # Monado's config_v0.json; no embody config
+export XDG_STATE_HOME="$work/state"   # no saved embody profile
+export XR_API_LAYER_PATH="$manifests"
+export EMBODY_LOG=info
+unset EMBODY_CONFIG
+mkdir -p "$XDG_RUNTIME_DIR" "$XDG_CONFIG_HOME/monado" "$XDG_STATE_HOME"
+chmod 700 "$XDG_RUNTIME_DIR"
+layer_on() { export XR_ENABLE_API_LAYERS=XR_APILAYER_NOVENDOR_embody; }
+layer_off() { unset XR_ENABLE_API_LAYERS; }
+
+# 2. The trace.
+"$bvh2trace" "$bvh" -o "$work/walk.json" --duration 3 2>"$work/bvh2trace.err" ||
+	fail "bvh2trace: $(cat "$work/bvh2trace.err")"
+
+# 3. Reference on the replay runtime (real-time pacing, 90 Hz, 7 s).
+layer_on
+XR_RUNTIME_JSON="$replay" EMBODY_REPLAY_TRACE="$work/walk.json" EMBODY_LOG_FILE="$work/ref-layer.log" \
+	"$client" --frames 630 >"$work/ref-client.jsonl" 2>"$work/ref-client.err" &
+ref_pid=$!
+pids="$pids $ref_pid"
+"$dump" --follow --pid "$ref_pid" --wait 20 --interval 20 >"$work/ref-dump.jsonl" 2>"$work/ref-dump.err" || true
+wait "$ref_pid" || fail "reference: the client failed on the replay runtime: $(tail -3 "$work/ref-client.err")"
+pids=
+"$check" avatar "$work/ref-dump.jsonl" --calibrated || fail "reference run on the replay runtime"
+
+# Monado from here on.
+export XR_RUNTIME_JSON="$MONADO_RUNTIME_JSON"
+export XRT_COMPOSITOR_NULL=1
 runtime_dir=$(dirname "$MONADO_RUNTIME_JSON")
 service=${MONADO_SERVICE:-}
 if [ -z "$service" ]; then
@@ -88,63 +140,68 @@ if [ -z "$service" ]; then
 	done
 fi
 
-export XR_RUNTIME_JSON="$MONADO_RUNTIME_JSON"
-export XR_API_LAYER_PATH="$manifests"
-export XR_ENABLE_API_LAYERS=XR_APILAYER_NOVENDOR_embody
-export XRT_COMPOSITOR_NULL=1
-export XDG_RUNTIME_DIR="$work/run"     # Monado's IPC socket, away from a running service
-export XDG_CONFIG_HOME="$work/config"  # Monado's config_v0.json; embody's config (none)
-export EMBODY_LOG=debug
-mkdir -p "$XDG_RUNTIME_DIR" "$XDG_CONFIG_HOME/monado"
-chmod 700 "$XDG_RUNTIME_DIR"
-
-start_service() { # $1: log name
-	if [ -n "$service" ]; then
-		"$service" >"$work/$1-service.log" 2>&1 &
-		pids="$pids $!"
-		# the service creates its socket when it is ready
-		i=0
-		while [ ! -S "$XDG_RUNTIME_DIR/monado_comp_ipc" ]; do
-			i=$((i + 1)); [ $i -le 100 ] || { cat "$work/$1-service.log" >&2; fail "monado-service did not start"; }
-			sleep 0.1
-		done
-	fi
+start_service() { # $1: name for the log
+	[ -n "$service" ] || return 0 # a Monado built to run inside the application
+	"$service" >"$work/$1-service.log" 2>&1 &
+	pids="$pids $!"
+	i=0
+	while [ ! -S "$XDG_RUNTIME_DIR/monado_comp_ipc" ]; do
+		i=$((i + 1))
+		[ $i -le 200 ] || fail "$1: monado-service did not start: $(tail -5 "$work/$1-service.log")"
+		sleep 0.1
+	done
 }
 
 stop_service() {
-	for p in $pids; do kill "$p" 2>/dev/null || true; done
-	wait 2>/dev/null || true
-	pids=
+	stop_all
 	rm -f "$XDG_RUNTIME_DIR/monado_comp_ipc"
 }
 
-# Runs the client until it prints a line matching $2 (polling, up to $3 s).
-client_until() { # $1: log name, $2: extended regex, $3: seconds
-	EMBODY_LOG_FILE="$work/$1-layer.log" "$client" --headless --seconds "$3" \
-		>"$work/$1-client.out" 2>"$work/$1-client.err" || {
-		cat "$work/$1-client.err" >&2; fail "$1: the client failed on Monado"; }
-	grep -Eq "$2" "$work/$1-client.out" || {
-		tail -n 40 "$work/$1-client.out" >&2; fail "$1: never saw /$2/ in the client's output"; }
-	if grep -E '\b(error|ERROR)\b' "$work/$1-layer.log" >/dev/null 2>&1; then
-		grep -E '\b(error|ERROR)\b' "$work/$1-layer.log" >&2; fail "$1: the layer logged errors"
-	fi
+no_layer_errors() { # $1: layer log
+	if grep '^embody error:' "$1" >&2; then fail "the layer logged errors ($1)"; fi
 }
 
-# 2. The remote driver, fed from the bundled trace.
+# 4. The remote driver, fed from the trace once the client's session publishes.
 printf '{"remote": {"version": 0, "port": 4242, "view_count": 2}}\n' \
 	>"$XDG_CONFIG_HOME/monado/config_v0.json"
-P_OVERRIDE_ACTIVE_CONFIG=remote start_service remote
 export P_OVERRIDE_ACTIVE_CONFIG=remote
-"$feeder" "$trace" --port 4242 --wait 20 --loop >"$work/feed.out" 2>"$work/feed.err" &
+start_service remote
+layer_on
+EMBODY_LOG_FILE="$work/remote-layer.log" "$client" "$client_headless" --frames 900 \
+	>"$work/remote-client.jsonl" 2>"$work/remote-client.err" &
+client_pid=$!
+pids="$pids $client_pid"
+"$dump" --once --pid "$client_pid" --wait 30 >/dev/null 2>"$work/remote-dump.err" ||
+	fail "remote: no avatar published on Monado: $(cat "$work/remote-dump.err"; tail -3 "$work/remote-client.err")"
+"$feeder" "$work/walk.json" --port 4242 --wait 10 >"$work/feed.out" 2>"$work/feed.err" &
 pids="$pids $!"
-client_until remote 'active=1' 20
-echo "ok: remote driver: the client on Monado saw an active avatar fed from $(basename "$trace")"
+"$dump" --follow --pid "$client_pid" --interval 20 >"$work/remote-dump.jsonl" 2>>"$work/remote-dump.err" || true
+wait "$client_pid" || fail "remote: the client failed on Monado: $(tail -3 "$work/remote-client.err")"
+grep -q . "$work/feed.err" && fail "remote: monado-feed: $(cat "$work/feed.err")"
+"$check" avatar "$work/remote-dump.jsonl" --calibrated --head-y 1.0 1.9 || fail "remote driver"
+"$check" body "$work/ref-dump.jsonl" "$work/remote-dump.jsonl" 0.05 || fail "remote driver"
+no_layer_errors "$work/remote-layer.log"
 stop_service
 unset P_OVERRIDE_ACTIVE_CONFIG
+echo "ok: remote driver: the avatar fed through Monado calibrated like the replay runtime's"
 
-# 3. Simulated devices: smoke test.
+# 5. Simulated devices.
 export SIMULATED_ENABLE=1 SIMULATED_LEFT=simple SIMULATED_RIGHT=simple
 start_service simulated
-client_until simulated 'active=1' 10
-echo "ok: simulated devices: plausible skeleton, no layer errors"
+layer_off
+"$client" "$client_headless" --profile simple --frames 180 >"$work/sim-plain.jsonl" 2>"$work/sim-plain.err" ||
+	fail "simulated: the client failed without the layer: $(tail -3 "$work/sim-plain.err")"
+layer_on
+EMBODY_LOG_FILE="$work/sim-layer.log" "$client" "$client_headless" --profile simple --frames 180 \
+	>"$work/sim-layer.jsonl" 2>"$work/sim-layer.err" &
+client_pid=$!
+pids="$pids $client_pid"
+"$dump" --follow --pid "$client_pid" --wait 30 --interval 20 >"$work/sim-dump.jsonl" 2>"$work/sim-dump.err" || true
+wait "$client_pid" || fail "simulated: the client failed with the layer: $(tail -3 "$work/sim-layer.err")"
+"$check" same-input "$work/sim-plain.jsonl" "$work/sim-layer.jsonl" 0.001 || fail "simulated devices"
+"$check" avatar "$work/sim-dump.jsonl" --head-y 1.3 1.9 --hand left -0.2 1.3 -0.5 0.3 || fail "simulated devices"
+"$check" avatar "$work/sim-dump.jsonl" --hand right 0.2 1.3 -0.5 0.3 || fail "simulated devices"
+no_layer_errors "$work/sim-layer.log"
+stop_service
+echo "ok: simulated devices: same application input, plausible skeleton, no layer errors"
 exit 0
