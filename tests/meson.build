@@ -175,6 +175,13 @@ test('layer_stack', executable('test_layer_stack', 'layer/test_stack.c', 'layer/
   depends: [embody_layer, replay_runtime],
   env: {'LSAN_OPTIONS': 'suppressions=' + meson.current_source_dir() / 'layer' / 'lsan.supp'},
   suite: 'layer', timeout: 300, is_parallel: false)
+test('layer_client_stack', executable('test_layer_client_stack', 'layer/test_client_stack.c',
+    dependencies: [cjson_dep, cglm_dep, cmocka_dep, m_dep]),
+  args: [embody_client_exe, meson.project_build_root() / 'tools' / 'replay-runtime' / 'embody_replay_runtime.json',
+    meson.project_build_root() / 'manifest', meson.current_source_dir() / 'data' / 'cmu_01_01_short.trace.json'],
+  depends: [embody_layer, replay_runtime, embody_client_exe],
+  env: {'LSAN_OPTIONS': 'suppressions=' + meson.current_source_dir() / 'layer' / 'lsan.supp'},
+  suite: 'layer', timeout: 300, is_parallel: false)
 if add_languages('cpp', required: false, native: false)
   test('layer_header_cpp', executable('test_layer_header_cpp', 'layer/header_cpp.cpp',
       include_directories: layer_inc, dependencies: [openxr_headers_dep]),
@@ -197,9 +204,11 @@ test('shm_fuzz_reader', executable('fuzz_shm_reader',
   args: ['-n', '20000'],
   suite: 'shm', timeout: 120)
 if cairo_dep.found()
+  shm_lsan_env = ['LSAN_OPTIONS=suppressions=' + meson.current_source_dir() / 'shm' / 'lsan.supp']
   test('shm_view', executable('test_view', 'shm/test_view.c',
       dependencies: [embody_view_dep, cmocka_dep]),
     args: [meson.current_source_dir() / 'shm' / 'data'],
+    env: shm_lsan_env,
     suite: 'shm')
   test('shm_fuzz_view_line', executable('fuzz_view_line',
       'shm/fuzz_view_line.c', 'shm/fuzz_main.c',
@@ -209,6 +218,7 @@ if cairo_dep.found()
   test('shm_tools', executable('test_shm_tools', 'shm/test_tools.c',
       dependencies: [embody_shm_reader_dep, cairo_dep, cmocka_dep]),
     args: [embody_dump_exe, embody_view_exe, meson.current_source_dir() / 'shm' / 'data'],
+    env: shm_lsan_env,
     suite: 'shm', timeout: 60)
 endif
 if cairo_dep.found() and is_variable('embody_client_exe') and is_variable('bvh2trace_exe')
@@ -218,5 +228,6 @@ if cairo_dep.found() and is_variable('embody_client_exe') and is_variable('bvh2t
       meson.project_build_root() / 'tools' / 'replay-runtime' / 'embody_replay_runtime.json',
       meson.project_build_root() / 'manifest'],
     depends: [embody_layer, replay_runtime],
+    env: shm_lsan_env,
     suite: 'shm', timeout: 120)
 endif
