@@ -280,37 +280,37 @@ eb_avatar_step(eb_avatar *avatar, const eb_input *input, float dt)
 const eb_joint_state *
 eb_avatar_joints(const eb_avatar *avatar)
 {
-	return avatar->joints;
+	return avatar != NULL ? avatar->joints : NULL;
 }
 
 bool
 eb_avatar_is_active(const eb_avatar *avatar)
 {
-	return avatar->has_head;
+	return avatar != NULL && avatar->has_head;
 }
 
 float
 eb_avatar_body_yaw(const eb_avatar *avatar)
 {
-	return avatar->body_yaw;
+	return avatar != NULL ? avatar->body_yaw : 0.0f;
 }
 
 eb_body
 eb_avatar_body(const eb_avatar *avatar)
 {
-	return avatar->body;
+	return avatar != NULL ? avatar->body : eb_body_default();
 }
 
 const eb_skeleton *
 eb_avatar_skeleton(const eb_avatar *avatar)
 {
-	return &avatar->skeleton;
+	return avatar != NULL ? &avatar->skeleton : NULL;
 }
 
 uint32_t
 eb_avatar_skeleton_changed_count(const eb_avatar *avatar)
 {
-	return avatar->skeleton_changed;
+	return avatar != NULL ? avatar->skeleton_changed : 0;
 }
 
 void
@@ -328,6 +328,8 @@ eb_avatar_calibration_command(eb_avatar *avatar, eb_calibration_command command)
 eb_calibration_state
 eb_avatar_calibration_state(const eb_avatar *avatar)
 {
+	if (avatar == NULL)
+		return EB_CALIBRATION_IDLE_UNCALIBRATED;
 	return eb_calibration_get_state(&avatar->calibration);
 }
 

@@ -589,6 +589,55 @@ test_random_bytes_never_give_nan(void **state)
 	eb_avatar_destroy(a);
 }
 
+/* A config made of random bytes (unknown enums, NaN, huge or negative numbers,
+ * zero quaternions) is repaired field by field: create and every step work. */
+static void
+test_random_config_bytes_are_repaired(void **state)
+{
+	(void)state;
+	uint32_t rng = 2024;
+	eb_config good;
+	eb_config_init_default(&good);
+	for (int trial = 0; trial < 300; trial++) {
+		eb_config c;
+		unsigned char *bytes = (unsigned char *)&c;
+		for (size_t i = 0; i < sizeof(c); i++)
+			bytes[i] = (unsigned char)tu_rand(&rng);
+		eb_body body;
+		memcpy(&body, bytes, sizeof(body));
+		eb_avatar *a = eb_avatar_create(&c, &body);
+		assert_non_null(a);
+		eb_body b = eb_avatar_body(a);
+		assert_true(b.height >= 0.5f && b.height <= 3.0f);
+		assert_true(b.arm_span >= 0.5f && b.arm_span <= 3.0f);
+		for (int f = 0; f < 20; f++) {
+			eb_input in;
+			ebt_scripted_motion(f / 90.0, NULL, &good, &in);
+			eb_avatar_step(a, &in, 1.0f / 90.0f);
+			if (f == 10) {
+				for (size_t i = 0; i < sizeof(c); i++)
+					bytes[i] = (unsigned char)tu_rand(&rng);
+				eb_avatar_set_config(a, &c);
+			}
+		}
+		assert_true(eb_avatar_is_active(a));
+		assert_true(tu_finite_joints(eb_avatar_joints(a)));
+		assert_true(tu_max_bone_error(eb_avatar_skeleton(a), eb_avatar_joints(a)) < 1e-4f);
+		eb_avatar_destroy(a);
+	}
+	/* NULL everywhere is harmless. */
+	eb_avatar_step(NULL, NULL, 0.01f);
+	eb_avatar_set_config(NULL, &good);
+	eb_avatar_set_body(NULL, NULL);
+	eb_avatar_reset(NULL);
+	eb_avatar_destroy(NULL);
+	eb_avatar_calibration_command(NULL, EB_CALIBRATION_START);
+	assert_false(eb_avatar_is_active(NULL));
+	assert_null(eb_avatar_joints(NULL));
+	eb_calibration_event e;
+	assert_false(eb_avatar_poll_calibration_event(NULL, &e));
+}
+
 static void
 test_flags_before_any_head(void **state)
 {
@@ -852,6 +901,7 @@ main(void)
 		cmocka_unit_test(test_yaw_is_frame_rate_independent),
 		cmocka_unit_test(test_hostile_input_never_gives_nan),
 		cmocka_unit_test(test_random_bytes_never_give_nan),
+		cmocka_unit_test(test_random_config_bytes_are_repaired),
 		cmocka_unit_test(test_flags_before_any_head),
 		cmocka_unit_test(test_lost_arm_holds_then_relaxes_to_rest),
 		cmocka_unit_test(test_two_avatars_do_not_interfere),
