@@ -14,6 +14,8 @@ test('solver_step_allocations',
     dependencies: [solver_dep, embody_motion_dep, cmocka_dep],
     link_args: ['-Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free']),
   suite: 'solver')
+test('solver_tools_output', find_program('solver/tools_output.sh'),
+  args: [embody_demo, embody_bench], suite: 'solver')
 
 # --- forward estimators [forward area]
 test('forward', executable('test_forward', 'forward/test_forward.c',

@@ -51,8 +51,8 @@ embody_motion_lib = static_library('embody_motion',
 embody_motion_dep = declare_dependency(link_with: embody_motion_lib,
   include_directories: include_directories('.'),
   dependencies: [solver_dep])
-executable('embody-demo', 'embody-demo.c', dependencies: [embody_motion_dep], install: true)
-executable('embody-bench', 'embody-bench.c', dependencies: [embody_motion_dep], install: true)
+embody_demo = executable('embody-demo', 'embody-demo.c', dependencies: [embody_motion_dep], install: true)
+embody_bench = executable('embody-bench', 'embody-bench.c', dependencies: [embody_motion_dep], install: true)
 
 # --- shared-memory reader, embody-dump, embody-view [shm area]
 embody_shm_reader_inc = include_directories('shm-reader')
