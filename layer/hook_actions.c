@@ -147,6 +147,7 @@ static ebl_profile_bindings *find_profile(ebl_instance *instance, XrPath profile
 /* Only when the application suggests nothing: ours alone, every known profile. */
 static void suggest_own(ebl_instance *instance)
 {
+	instance->own_suggested = true;
 	for (uint32_t i = 0; i < instance->profile_count; i++) {
 		ebl_profile_bindings *p = &instance->profiles[i];
 		XrInteractionProfileSuggestedBinding suggested = {
@@ -341,4 +342,19 @@ void ebl_actions_frame(ebl_session *session)
 		                          .activeActionSets = &set};
 		read_buttons(session, instance->next.SyncActions(session->handle, &info));
 	}
+}
+
+/* An application that suggested nothing has no current interaction profile
+ * without the layer; our own suggestions must not give it one. */
+XrResult XRAPI_CALL ebl_xrGetCurrentInteractionProfile(XrSession session, XrPath topLevelUserPath,
+                                                      XrInteractionProfileState *interactionProfile)
+{
+	ebl_session *record = ebl_session_find(session);
+	if (!record)
+		EBL_PASS_UNKNOWN(GetCurrentInteractionProfile, session, topLevelUserPath, interactionProfile);
+	XrResult result =
+		record->instance->next.GetCurrentInteractionProfile(session, topLevelUserPath, interactionProfile);
+	if (XR_SUCCEEDED(result) && record->instance->own_suggested && !record->instance->app_suggested)
+		interactionProfile->interactionProfile = XR_NULL_PATH;
+	return result;
 }

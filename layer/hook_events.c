@@ -103,6 +103,13 @@ XrResult XRAPI_CALL ebl_xrPollEvent(XrInstance instance, XrEventDataBuffer *even
 	if (record->active)
 		save_profiles(record);
 	XrResult result = record->next.PollEvent(instance, event);
+	/* Profile changes that only our own suggestions caused stay with us. */
+	while (result == XR_SUCCESS && event && event->type == XR_TYPE_EVENT_DATA_INTERACTION_PROFILE_CHANGED &&
+	       record->own_suggested && !record->app_suggested) {
+		observe(record, event);
+		*event = (XrEventDataBuffer){.type = XR_TYPE_EVENT_DATA_BUFFER};
+		result = record->next.PollEvent(instance, event);
+	}
 	if (result == XR_SUCCESS && event) {
 		observe(record, event);
 		return result;

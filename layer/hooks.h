@@ -44,6 +44,8 @@ XrResult XRAPI_CALL ebl_xrSuggestInteractionProfileBindings(
 	XrInstance instance, const XrInteractionProfileSuggestedBinding *suggested);
 XrResult XRAPI_CALL ebl_xrAttachSessionActionSets(XrSession session, const XrSessionActionSetsAttachInfo *info);
 XrResult XRAPI_CALL ebl_xrSyncActions(XrSession session, const XrActionsSyncInfo *info);
+XrResult XRAPI_CALL ebl_xrGetCurrentInteractionProfile(XrSession session, XrPath topLevelUserPath,
+                                                      XrInteractionProfileState *interactionProfile);
 /* Creates the instance's action set, actions and binding tables. */
 void ebl_actions_init(ebl_instance *instance);
 /* Once per frame from xrWaitFrame: attaches alone or syncs alone when the

@@ -37,6 +37,7 @@ typedef struct ebl_instance {
 	XrAction cancel_action;
 	XrPath hand_paths[2];
 	bool app_suggested;
+	bool own_suggested; /* ours alone: the application must not see the profile that makes current */
 	uint32_t profile_count;
 	ebl_profile_bindings profiles[EBL_MAX_PROFILES];
 } ebl_instance;

@@ -24,6 +24,7 @@ static const ebl_hook hooks[] = {
 	HOOK(SuggestInteractionProfileBindings),
 	HOOK(AttachSessionActionSets),
 	HOOK(SyncActions),
+	HOOK(GetCurrentInteractionProfile),
 	HOOK(WaitFrame),
 	HOOK(EndFrame),
 	EXTENSION_HOOK(CreateAvatarTrackerEMBODYX),

@@ -23,10 +23,11 @@ embody_client_sources = files(
   'embody-client/client_options.c',
   'embody-client/client_xr.c',
   'embody-client/embody_client.c',
+  'embody-client/avatar_mode.c',
 )
 embody_client_exe = executable('embody-client', embody_client_sources,
-  include_directories: include_directories('embody-client'),
-  dependencies: [openxr_loader_dep, cjson_dep],
+  include_directories: include_directories('embody-client', '../layer/include'),
+  dependencies: [openxr_loader_dep, cjson_dep, solver_dep],
   install: true)
 
 # --- bvh2trace [bvh area]

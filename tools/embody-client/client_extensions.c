@@ -2,7 +2,10 @@
  * before the NULL and its implementation in a file of its own. */
 #include "client.h"
 
+extern const ebc_extension ebc_avatar_mode; /* avatar_mode.c: --avatar */
+
 const ebc_extension *const ebc_extensions[] = {
+	&ebc_avatar_mode,
 	NULL,
 };
 const int ebc_extension_count =
