@@ -86,6 +86,7 @@ static void test_write_and_read_file(void **state)
 	assert_true(ebt_trace_read_file(path, &back, err, sizeof(err)));
 	assert_int_equal(back.frame_count, 5);
 	assert_memory_equal(back.frames, t.frames, 5 * sizeof(ebt_frame));
+	ebt_trace_fini(&back);
 	remove(path);
 	assert_false(ebt_trace_read_file(path, &back, err, sizeof(err)));
 	assert_non_null(strstr(err, "cannot open"));

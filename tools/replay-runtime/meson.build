@@ -17,7 +17,10 @@ replay_runtime = shared_module('embody_replay_runtime',
   include_directories: include_directories('../../layer'),
   dependencies: [embody_trace_dep, openxr_headers_dep, threads_dep, cglm_dep, m_dep],
   gnu_symbol_visibility: 'hidden',
-  link_args: ['-Wl,--version-script=' + meson.current_source_dir() / 'runtime.map'],
+  # nodelete: the loader unloads runtimes; staying mapped keeps sanitizer
+  # reports about this library readable
+  link_args: ['-Wl,--version-script=' + meson.current_source_dir() / 'runtime.map',
+    '-Wl,-z,nodelete'],
   link_depends: replay_runtime_map)
 
 replay_runtime_manifest = configure_file(

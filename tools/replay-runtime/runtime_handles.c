@@ -13,7 +13,10 @@ typedef struct slot {
 
 static pthread_mutex_t lock = PTHREAD_MUTEX_INITIALIZER;
 static slot *slots;
-static uint32_t slot_count;
+static uint32_t slot_count, slots_used;
+/* One counter for all slots, so that a handle stays unique even after the
+ * table is freed and made again. */
+static uint32_t generation;
 
 /* High bits that no small integer or typical pointer has. */
 #define HANDLE_TAG 0xeb000000u
@@ -42,8 +45,10 @@ static uint64_t handle_new(ebr_object *object)
 		slots = grown;
 		slot_count = count;
 	}
+	generation = (generation + 1) & 0x00ffffffu;
 	slots[i].object = object;
-	slots[i].generation = (slots[i].generation + 1) & 0x00ffffffu;
+	slots[i].generation = generation;
+	slots_used++;
 	return ((uint64_t)(HANDLE_TAG | slots[i].generation) << 32) | (uint64_t)(i + 1);
 }
 
@@ -92,8 +97,10 @@ void ebr_object_kill(ebr_object *object)
 		return;
 	object->alive = false;
 	slot *s = slot_of(object->handle);
-	if (s != NULL)
+	if (s != NULL) {
 		s->object = NULL;
+		slots_used--;
+	}
 }
 
 void ebr_instance_free(ebr_instance *instance)
@@ -120,4 +127,9 @@ void ebr_instance_free(ebr_instance *instance)
 	ebr_paths_fini(&instance->paths);
 	ebt_trace_fini(&instance->trace);
 	free(instance);
+	if (slots_used == 0) {
+		free(slots);
+		slots = NULL;
+		slot_count = 0;
+	}
 }
