@@ -169,8 +169,8 @@ test('layer_negotiate', executable('test_layer_negotiate', 'layer/test_negotiate
     dependencies: [layer_internal_dep, cmocka_dep, dl_dep]),
   args: [embody_layer.full_path()], depends: [embody_layer],
   suite: 'layer')
-test('layer_stack', executable('test_layer_stack', 'layer/test_stack.c', 'layer/stack_app.c',
-    include_directories: layer_inc,
+test('layer_stack', executable('test_layer_stack', 'layer/test_stack.c', '../tools/layer-bench/stack_app.c',
+    include_directories: [layer_inc, include_directories('../tools/layer-bench')],
     dependencies: [embody_trace_dep, solver_dep, openxr_loader_dep, cmocka_dep, m_dep]),
   args: [meson.project_build_root() / 'tools' / 'replay-runtime' / 'embody_replay_runtime.json',
     meson.project_build_root() / 'manifest', layer_implicit_manifest],
