@@ -1,0 +1,100 @@
+#include "eval_clip.h"
+
+#include <stdio.h>
+#include <string.h>
+
+#include "bvh_naming.h"
+#include "bvh_to_trace.h"
+
+#define ALL_JOINTS ((1u << EB_JOINT_COUNT) - 1u)
+
+static void clip_name(const char *path, char out[64])
+{
+	const char *base = strrchr(path, '/');
+	base = base != NULL ? base + 1 : path;
+	size_t n = strlen(base);
+	if (n > 4 && strcmp(base + n - 4, ".bvh") == 0)
+		n -= 4;
+	if (n > 63)
+		n = 63;
+	memcpy(out, base, n);
+	out[n] = '\0';
+}
+
+bool ebt_eval_clip_from_trace(ebt_trace *trace, const char *name, size_t first_motion,
+                              ebt_eval_clip *out_clip, char *err, size_t err_size)
+{
+	memset(out_clip, 0, sizeof(*out_clip));
+	snprintf(out_clip->name, sizeof(out_clip->name), "%s", name);
+	if (first_motion >= trace->frame_count) {
+		snprintf(err, err_size, "%s: no motion frames to score (%zu frames, motion from %zu)", name,
+		         trace->frame_count, first_motion);
+		return false;
+	}
+	for (size_t i = 0; i < trace->frame_count; i++) {
+		if ((trace->frames[i].truth_mask & ALL_JOINTS) != ALL_JOINTS) {
+			snprintf(err, err_size, "%s: frame %zu lacks some true joints (mask 0x%x)", name, i,
+			         trace->frames[i].truth_mask);
+			return false;
+		}
+	}
+	out_clip->trace = *trace;
+	memset(trace, 0, sizeof(*trace));
+	out_clip->first_motion = first_motion;
+	ebt_eval_arm_truth_measure(out_clip->trace.frames[0].truth, &out_clip->arms);
+	return true;
+}
+
+bool ebt_eval_clip_from_bvh(const bvh_file *file, const char *name, double rate,
+                            ebt_eval_clip *out_clip, char *err, size_t err_size)
+{
+	memset(out_clip, 0, sizeof(*out_clip));
+	char why[BVH_ERR_SIZE + 64];
+	bvh_mapping mapping;
+	if (!bvh_naming_detect(file, &mapping, why, sizeof(why))) {
+		snprintf(err, err_size, "%s: cannot map the skeleton: %s", name, why);
+		return false;
+	}
+	bvh_convert_options options;
+	bvh_convert_options_init_default(&options);
+	options.rate = rate;
+	ebt_trace trace;
+	bvh_conversion info;
+	if (!bvh_to_trace(file, &mapping, &options, &trace, &info, why, sizeof(why))) {
+		snprintf(err, err_size, "%s: cannot convert: %s", name, why);
+		return false;
+	}
+	size_t first = ebt_trace_frame_at(&trace, info.motion_start - 1e-9);
+	while (first < trace.frame_count && trace.frames[first].time < info.motion_start - 1e-9)
+		first++;
+	bool ok = ebt_eval_clip_from_trace(&trace, name, first, out_clip, err, err_size);
+	if (!ok) {
+		ebt_trace_fini(&trace);
+		return false;
+	}
+	out_clip->has_body = true;
+	out_clip->body = (eb_body){.height = (float)info.height, .arm_span = (float)info.arm_span};
+	return true;
+}
+
+bool ebt_eval_clip_load(const char *path, double rate, ebt_eval_clip *out_clip, char *err,
+                        size_t err_size)
+{
+	memset(out_clip, 0, sizeof(*out_clip));
+	char why[BVH_ERR_SIZE + 64], name[64];
+	bvh_file file;
+	if (!bvh_load(path, &file, why, sizeof(why))) {
+		snprintf(err, err_size, "%s", why);
+		return false;
+	}
+	clip_name(path, name);
+	bool ok = ebt_eval_clip_from_bvh(&file, name, rate, out_clip, err, err_size);
+	bvh_file_fini(&file);
+	return ok;
+}
+
+void ebt_eval_clip_fini(ebt_eval_clip *clip)
+{
+	ebt_trace_fini(&clip->trace);
+	memset(clip, 0, sizeof(*clip));
+}

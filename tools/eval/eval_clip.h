@@ -1,0 +1,36 @@
+/* A clip as embody-eval scores it: the trace the BVH converter makes of it
+ * (exactly bvh2trace's conversion: the synthetic calibration T-pose, then the
+ * motion) and what the converter measured of the subject. */
+#ifndef EMBODY_EVAL_CLIP_H
+#define EMBODY_EVAL_CLIP_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "bvh_parse.h"
+#include "eval_oracle.h"
+#include "trace.h"
+
+typedef struct ebt_eval_clip {
+	char name[64];            /* file name without folders and ".bvh" */
+	ebt_trace trace;          /* every frame carries the true joints */
+	size_t first_motion;      /* first frame scored (after calibration and blend) */
+	bool has_body;
+	eb_body body;             /* height and span the converter measured */
+	ebt_eval_arm_truth arms;  /* true arm geometry in the first frame (the T-pose) */
+} ebt_eval_clip;
+
+/* Loads and converts a BVH file at `rate` frames per second. On failure the
+ * clip is left empty and `err` says what was wrong with which file. */
+bool ebt_eval_clip_load(const char *path, double rate, ebt_eval_clip *out_clip, char *err,
+                        size_t err_size);
+bool ebt_eval_clip_from_bvh(const bvh_file *file, const char *name, double rate,
+                            ebt_eval_clip *out_clip, char *err, size_t err_size);
+
+/* Takes over a trace whose frames all carry the true joints (tests). */
+bool ebt_eval_clip_from_trace(ebt_trace *trace, const char *name, size_t first_motion,
+                              ebt_eval_clip *out_clip, char *err, size_t err_size);
+
+void ebt_eval_clip_fini(ebt_eval_clip *clip);
+
+#endif

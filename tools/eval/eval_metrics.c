@@ -1,0 +1,132 @@
+#include "eval_metrics.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cglm/cglm.h>
+
+float ebt_eval_position_error(const vec3 truth, const vec3 estimate)
+{
+	return glm_vec3_distance((float *)truth, (float *)estimate);
+}
+
+float ebt_eval_orientation_error(const versor truth, const versor estimate)
+{
+	versor inv, d;
+	glm_quat_conjugate((float *)truth, inv);
+	glm_quat_mul(inv, (float *)estimate, d);
+	/* atan2 of the vector part over the scalar part keeps small angles exact */
+	return 2.0f * atan2f(glm_vec3_norm(d), fabsf(d[3]));
+}
+
+float ebt_eval_yaw(const versor orientation)
+{
+	vec3 f;
+	glm_quat_rotatev((float *)orientation, (vec3){0.0f, 0.0f, -1.0f}, f);
+	return atan2f(-f[0], -f[2]);
+}
+
+float ebt_eval_yaw_error(float truth, float estimate)
+{
+	return fabsf(remainderf(estimate - truth, 2.0f * GLM_PIf));
+}
+
+static int compare_float(const void *a, const void *b)
+{
+	float x = *(const float *)a, y = *(const float *)b;
+	return (x > y) - (x < y);
+}
+
+ebt_eval_stats ebt_eval_summarise(const float *samples, size_t count, float *scratch)
+{
+	ebt_eval_stats s = {0};
+	size_t n = 0;
+	double sum = 0.0;
+	for (size_t i = 0; i < count; i++) {
+		float v = samples[i];
+		if (!isfinite(v))
+			continue;
+		scratch[n++] = v;
+		sum += v;
+	}
+	if (n == 0)
+		return s;
+	qsort(scratch, n, sizeof(float), compare_float);
+	s.count = n;
+	s.mean = sum / (double)n;
+	s.median = n % 2 ? scratch[n / 2] : 0.5 * ((double)scratch[n / 2 - 1] + scratch[n / 2]);
+	size_t rank = (size_t)ceil(0.95 * (double)n); /* nearest rank, 1-based */
+	s.p95 = scratch[(rank > 0 ? rank : 1) - 1];
+	s.max = scratch[n - 1];
+	return s;
+}
+
+double ebt_eval_mean_jerk(const vec3 *points, size_t count, size_t stride, double dt)
+{
+	if (count < 4 || !(dt > 0.0))
+		return 0.0;
+	double sum = 0.0;
+	for (size_t i = 3; i < count; i++) {
+		const float *p0 = points[(i - 3) * stride], *p1 = points[(i - 2) * stride];
+		const float *p2 = points[(i - 1) * stride], *p3 = points[i * stride];
+		double j2 = 0.0;
+		for (int k = 0; k < 3; k++) {
+			double d = (double)p3[k] - 3.0 * p2[k] + 3.0 * p1[k] - (double)p0[k];
+			j2 += d * d;
+		}
+		sum += sqrt(j2);
+	}
+	return sum / (double)(count - 3) / (dt * dt * dt);
+}
+
+/* sum_t dot(d_est[t], d_truth[t - shift]) over every track, per overlapping sample. */
+static double correlation(const vec3 *truth, const vec3 *estimate, size_t count, size_t tracks,
+                          int shift)
+{
+	double sum = 0.0;
+	size_t overlap = 0;
+	for (size_t tr = 0; tr < tracks; tr++) {
+		const vec3 *a = truth + tr * count, *b = estimate + tr * count;
+		for (size_t t = 1; t < count; t++) {
+			long u = (long)t - shift;
+			if (u < 1 || u >= (long)count)
+				continue;
+			double d = 0.0;
+			for (int k = 0; k < 3; k++)
+				d += ((double)b[t][k] - b[t - 1][k]) * ((double)a[u][k] - a[u - 1][k]);
+			sum += d;
+			overlap++;
+		}
+	}
+	return overlap > 0 ? sum / (double)overlap : 0.0;
+}
+
+bool ebt_eval_lag(const vec3 *truth, const vec3 *estimate, size_t count, size_t tracks,
+                  int max_shift, double *out_shift)
+{
+	*out_shift = 0.0;
+	if (count < 3 || tracks == 0 || max_shift < 0 || (size_t)max_shift + 2 > count)
+		return false;
+	int best = 0;
+	double best_c = -INFINITY;
+	for (int k = -max_shift; k <= max_shift; k++) {
+		double c = correlation(truth, estimate, count, tracks, k);
+		if (c > best_c) {
+			best_c = c;
+			best = k;
+		}
+	}
+	if (!(best_c > 0.0))
+		return false;
+	double shift = best;
+	if (best > -max_shift && best < max_shift) {
+		double cm = correlation(truth, estimate, count, tracks, best - 1);
+		double cp = correlation(truth, estimate, count, tracks, best + 1);
+		double curvature = cm - 2.0 * best_c + cp;
+		if (curvature < 0.0)
+			shift += 0.5 * (cm - cp) / curvature;
+	}
+	*out_shift = shift;
+	return true;
+}

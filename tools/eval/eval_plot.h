@@ -1,0 +1,20 @@
+/* embody-eval --plots DIR: PNG figures drawn with cairo.
+ *   elbow_over_time_CLIP.png  elbow error (mean of both arms) over the clip for
+ *                             the best configuration and the two baselines
+ *   error_distribution.png    cumulative distributions of elbow and
+ *                             shoulder error and torso yaw error, every configuration
+ *   worst_CLIP.png            truth above estimate (best configuration) at the
+ *                             clip's worst elbow frame, drawn by embody-view's
+ *                             code (tools/view), both centred on the true root */
+#ifndef EMBODY_EVAL_PLOT_H
+#define EMBODY_EVAL_PLOT_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "eval_json.h"
+
+bool ebt_eval_plots(const char *dir, const ebt_eval_run_set *runs, size_t run_count, size_t best,
+                    const ebt_eval_clip *clips, size_t clip_count, char *err, size_t err_size);
+
+#endif

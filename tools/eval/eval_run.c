@@ -1,0 +1,377 @@
+#include "eval_run.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cglm/cglm.h>
+
+#include "eval_baseline.h"
+#include "eval_oracle.h"
+#include "joint_limits.h"
+#include "pose.h"
+#include "skeleton.h"
+#include "solver_options.h"
+
+#define LAG_WINDOW_SECONDS 0.5
+
+static const char *const metric_keys[EBT_EVAL_METRIC_COUNT] = {
+	"shoulder_cm", "elbow_cm", "wrist_mm", "wrist_all_mm", "wrist_angle_deg",
+	"chest_cm", "neck_cm", "yaw_deg",
+};
+
+static const eb_joint arm_joints[EB_SIDE_COUNT][3] = {
+	{EB_JOINT_LEFT_UPPER_ARM, EB_JOINT_LEFT_LOWER_ARM, EB_JOINT_LEFT_HAND},
+	{EB_JOINT_RIGHT_UPPER_ARM, EB_JOINT_RIGHT_LOWER_ARM, EB_JOINT_RIGHT_HAND},
+};
+
+const char *ebt_eval_metric_key(ebt_eval_metric metric)
+{
+	return (int)metric >= 0 && metric < EBT_EVAL_METRIC_COUNT ? metric_keys[metric] : "unknown";
+}
+
+int ebt_eval_metric_per_frame(ebt_eval_metric metric)
+{
+	return metric <= EBT_EVAL_WRIST_ANGLE ? 2 : 1;
+}
+
+const char *ebt_eval_arms_name(ebt_eval_arm_method method, eb_arm_solver_kind kind)
+{
+	switch (method) {
+	case EBT_EVAL_ARMS_BASELINE_TWO_BONE:
+		return "baseline_two_bone";
+	case EBT_EVAL_ARMS_BASELINE_CCD:
+		return "baseline_ccd";
+	default:
+		return ebt_solver_name(kind);
+	}
+}
+
+static void input_from_frame(const ebt_frame *f, bool buttons, eb_input *out)
+{
+	memset(out, 0, sizeof(*out));
+	out->head = f->head.pose;
+	out->head_valid = f->head.valid;
+	for (int s = 0; s < EB_SIDE_COUNT; s++) {
+		out->grip[s] = f->hands[s].grip.pose;
+		out->grip_valid[s] = f->hands[s].grip.valid;
+	}
+	if (!buttons)
+		return;
+	const ebt_buttons *l = &f->hands[EB_SIDE_LEFT].buttons, *r = &f->hands[EB_SIDE_RIGHT].buttons;
+	out->buttons[EB_BUTTON_RIGHT_A] = r->primary;
+	out->buttons[EB_BUTTON_RIGHT_B] = r->secondary;
+	out->buttons[EB_BUTTON_LEFT_X] = l->primary;
+	out->buttons[EB_BUTTON_LEFT_Y] = l->secondary;
+	out->buttons[EB_BUTTON_LEFT_MENU] = l->menu;
+	out->buttons[EB_BUTTON_LEFT_TRIGGER] = l->trigger_click;
+	out->buttons[EB_BUTTON_RIGHT_TRIGGER] = r->trigger_click;
+}
+
+typedef struct run_state {
+	const ebt_eval_setup *setup;
+	eb_avatar *avatar;
+	ebt_baseline_ccd ccd[EB_SIDE_COUNT];
+	eb_joint_state joints[EB_JOINT_COUNT];
+	vec3 wrist_goal[EB_SIDE_COUNT];
+	float upper_length, lower_length;
+} run_state;
+
+/* The baselines replace the avatar's arms; torso, shoulders and goals stay. */
+static void baseline_arms(run_state *r, const eb_input *in, float dt)
+{
+	const eb_config *config = &r->setup->config;
+	const eb_joint_state *chest = &r->joints[EB_JOINT_CHEST];
+	versor body;
+	eb_quat_yaw(eb_avatar_body_yaw(r->avatar), body);
+	const eb_arm_params params = {
+		.max_iterations = config->ik_max_iterations,
+		.tolerance = config->ik_tolerance,
+		.ccd_damping_seconds = config->ccd_damping_seconds,
+	};
+	for (int s = 0; s < EB_SIDE_COUNT; s++) {
+		const eb_joint *jt = arm_joints[s];
+		eb_pose wrist;
+		eb_pose_compose(&in->grip[s], &config->grip_to_wrist[s], &wrist);
+		eb_arm_goal g;
+		g.side = (eb_side)s;
+		glm_vec3_copy(r->joints[jt[0]].pose.position, g.shoulder);
+		glm_quat_copy((float *)chest->pose.orientation, g.torso);
+		glm_vec3_copy(wrist.position, g.wrist);
+		glm_quat_copy(wrist.orientation, g.hand);
+		g.upper_length = r->upper_length;
+		g.lower_length = r->lower_length;
+		ebt_baseline_fixed_pole(chest->pose.position, body, g.upper_length + g.lower_length, g.pole);
+		eb_arm_pose arm;
+		if (r->setup->arms == EBT_EVAL_ARMS_BASELINE_TWO_BONE)
+			ebt_baseline_two_bone(&g, &arm);
+		else
+			ebt_baseline_ccd_step(&r->ccd[s], &g, &params, dt, &arm);
+		glm_quat_copy(arm.upper, r->joints[jt[0]].pose.orientation);
+		glm_quat_copy(arm.lower, r->joints[jt[1]].pose.orientation);
+		glm_quat_copy(arm.hand, r->joints[jt[2]].pose.orientation);
+		glm_vec3_copy(arm.elbow, r->joints[jt[1]].pose.position);
+		glm_vec3_copy(arm.wrist, r->joints[jt[2]].pose.position);
+	}
+}
+
+static bool alloc_result(ebt_eval_result *out, size_t frames)
+{
+	bool ok = true;
+	for (int m = 0; m < EBT_EVAL_METRIC_COUNT; m++) {
+		size_t n = frames * (size_t)ebt_eval_metric_per_frame((ebt_eval_metric)m);
+		out->error[m] = malloc(n * sizeof(float));
+		ok = ok && out->error[m] != NULL;
+	}
+	out->estimate = malloc(frames * EB_JOINT_COUNT * sizeof(vec3));
+	out->truth = malloc(frames * EB_JOINT_COUNT * sizeof(vec3));
+	out->estimate_yaw = malloc(frames * sizeof(float));
+	out->truth_yaw = malloc(frames * sizeof(float));
+	return ok && out->estimate != NULL && out->truth != NULL && out->estimate_yaw != NULL &&
+	       out->truth_yaw != NULL;
+}
+
+static void score_frame(const run_state *r, const ebt_frame *f, size_t k, ebt_eval_result *out)
+{
+	const eb_joint_state *e = r->joints;
+	const eb_pose *t = f->truth;
+	for (int j = 0; j < EB_JOINT_COUNT; j++) {
+		glm_vec3_copy((float *)e[j].pose.position, out->estimate[k * EB_JOINT_COUNT + (size_t)j]);
+		glm_vec3_copy((float *)t[j].position, out->truth[k * EB_JOINT_COUNT + (size_t)j]);
+	}
+	const eb_joint_limits *limits = eb_joint_limits_default();
+	float l1 = r->upper_length, l2 = r->lower_length;
+	float reach_max = l1 + l2;
+	float reach_min = sqrtf(fmaxf(l1 * l1 + l2 * l2 + 2.0f * l1 * l2 * limits->cos_elbow_max, 0.0f));
+	for (int s = 0; s < EB_SIDE_COUNT; s++) {
+		const eb_joint *jt = arm_joints[s];
+		size_t i = 2 * k + (size_t)s;
+		out->error[EBT_EVAL_SHOULDER][i] =
+			100.0f * ebt_eval_position_error(t[jt[0]].position, e[jt[0]].pose.position);
+		out->error[EBT_EVAL_ELBOW][i] =
+			100.0f * ebt_eval_position_error(t[jt[1]].position, e[jt[1]].pose.position);
+		float wrist = 1000.0f * ebt_eval_position_error(t[jt[2]].position, e[jt[2]].pose.position);
+		float reach = glm_vec3_distance((float *)r->wrist_goal[s], (float *)e[jt[0]].pose.position);
+		bool reachable = reach <= reach_max && reach >= reach_min;
+		out->error[EBT_EVAL_WRIST_ALL][i] = wrist;
+		out->error[EBT_EVAL_WRIST][i] = reachable ? wrist : NAN;
+		out->error[EBT_EVAL_WRIST_ANGLE][i] =
+			glm_deg(ebt_eval_orientation_error(t[jt[2]].orientation, e[jt[2]].pose.orientation));
+	}
+	out->error[EBT_EVAL_CHEST][k] =
+		100.0f * ebt_eval_position_error(t[EB_JOINT_CHEST].position, e[EB_JOINT_CHEST].pose.position);
+	out->error[EBT_EVAL_NECK][k] =
+		100.0f * ebt_eval_position_error(t[EB_JOINT_NECK].position, e[EB_JOINT_NECK].pose.position);
+	out->error[EBT_EVAL_YAW][k] = glm_deg(ebt_eval_yaw_error(
+		ebt_eval_yaw(t[EB_JOINT_CHEST].orientation), ebt_eval_yaw(e[EB_JOINT_CHEST].pose.orientation)));
+}
+
+/* Elbow jerk, and the lags of the arms and of the chest heading. */
+static bool motion_measures(ebt_eval_result *out)
+{
+	size_t n = out->frames;
+	double dt = 1.0 / out->frame_rate;
+	static const eb_joint elbows[] = {EB_JOINT_LEFT_LOWER_ARM, EB_JOINT_RIGHT_LOWER_ARM};
+	static const eb_joint arm_points[] = {EB_JOINT_LEFT_LOWER_ARM, EB_JOINT_RIGHT_LOWER_ARM,
+	                                      EB_JOINT_LEFT_HAND, EB_JOINT_RIGHT_HAND};
+	out->jerk_estimate = out->jerk_truth = 0.0;
+	for (int s = 0; s < 2; s++) {
+		out->jerk_estimate += 0.5 * ebt_eval_mean_jerk(out->estimate + elbows[s], n, EB_JOINT_COUNT, dt);
+		out->jerk_truth += 0.5 * ebt_eval_mean_jerk(out->truth + elbows[s], n, EB_JOINT_COUNT, dt);
+	}
+	out->summary.jitter = out->jerk_truth > 0.0 ? out->jerk_estimate / out->jerk_truth : 0.0;
+
+	vec3 *tracks_t = malloc(4 * n * sizeof(vec3)), *tracks_e = malloc(4 * n * sizeof(vec3));
+	if (tracks_t == NULL || tracks_e == NULL) {
+		free(tracks_t);
+		free(tracks_e);
+		return false;
+	}
+	for (size_t tr = 0; tr < 4; tr++)
+		for (size_t k = 0; k < n; k++) {
+			glm_vec3_copy(out->truth[k * EB_JOINT_COUNT + arm_points[tr]], tracks_t[tr * n + k]);
+			glm_vec3_copy(out->estimate[k * EB_JOINT_COUNT + arm_points[tr]], tracks_e[tr * n + k]);
+		}
+	int window = (int)(LAG_WINDOW_SECONDS * out->frame_rate);
+	double shift;
+	out->summary.has_lag = ebt_eval_lag(tracks_t, tracks_e, n, 4, window, &shift);
+	out->summary.lag_ms = out->summary.has_lag ? 1000.0 * shift * dt : 0.0;
+	free(tracks_t);
+	free(tracks_e);
+	return true;
+}
+
+static void summarise(ebt_eval_result *out, float *scratch)
+{
+	size_t reachable = 0;
+	for (int m = 0; m < EBT_EVAL_METRIC_COUNT; m++) {
+		size_t n = out->frames * (size_t)ebt_eval_metric_per_frame((ebt_eval_metric)m);
+		out->summary.stats[m] = ebt_eval_summarise(out->error[m], n, scratch);
+	}
+	reachable = out->summary.stats[EBT_EVAL_WRIST].count;
+	out->summary.reachable_share = out->frames > 0 ? (double)reachable / (2.0 * out->frames) : 0.0;
+}
+
+bool ebt_eval_run(const ebt_eval_clip *clip, const ebt_eval_setup *setup, ebt_eval_result *out,
+                  char *err, size_t err_size)
+{
+	memset(out, 0, sizeof(*out));
+	const ebt_trace *trace = &clip->trace;
+	size_t frames = trace->frame_count - clip->first_motion;
+	out->frames = frames;
+	out->frame_rate = trace->frame_rate;
+	run_state r = {.setup = setup};
+	eb_config config = setup->config;
+	const eb_body *body = NULL;
+	if (setup->oracle && clip->has_body) {
+		config.body_override = clip->body;
+		body = &clip->body;
+	}
+	r.avatar = eb_avatar_create(&config, body);
+	float *scratch = malloc(2 * frames * sizeof(float));
+	vec3 *yaw_t = malloc(frames * sizeof(vec3)), *yaw_e = malloc(frames * sizeof(vec3));
+	if (r.avatar == NULL || scratch == NULL || yaw_t == NULL || yaw_e == NULL ||
+	    !alloc_result(out, frames)) {
+		snprintf(err, err_size, "%s: out of memory", clip->name);
+		eb_avatar_destroy(r.avatar);
+		free(scratch);
+		free(yaw_t);
+		free(yaw_e);
+		ebt_eval_result_fini(out);
+		return false;
+	}
+	if (setup->oracle)
+		ebt_eval_oracle_apply(r.avatar, &clip->arms);
+	for (int s = 0; s < EB_SIDE_COUNT; s++)
+		ebt_baseline_ccd_init(&r.ccd[s]);
+
+	for (size_t i = 0; i < trace->frame_count; i++) {
+		const ebt_frame *f = &trace->frames[i];
+		eb_input in;
+		input_from_frame(f, !setup->oracle, &in);
+		float dt = i > 0 ? (float)(f->time - trace->frames[i - 1].time) : 0.0f;
+		eb_avatar_step(r.avatar, &in, dt);
+		memcpy(r.joints, eb_avatar_joints(r.avatar), sizeof(r.joints));
+		const eb_skeleton *sk = eb_avatar_skeleton(r.avatar);
+		r.upper_length = eb_skeleton_bone_length(sk, EB_JOINT_LEFT_LOWER_ARM);
+		r.lower_length = eb_skeleton_bone_length(sk, EB_JOINT_LEFT_HAND);
+		for (int s = 0; s < EB_SIDE_COUNT; s++) {
+			eb_pose wrist;
+			eb_pose_compose(&in.grip[s], &config.grip_to_wrist[s], &wrist);
+			glm_vec3_copy(wrist.position, r.wrist_goal[s]);
+		}
+		if (setup->arms != EBT_EVAL_ARMS_SOLVER)
+			baseline_arms(&r, &in, dt);
+		if (i < clip->first_motion)
+			continue;
+		size_t k = i - clip->first_motion;
+		score_frame(&r, f, k, out);
+		float ty = ebt_eval_yaw(f->truth[EB_JOINT_CHEST].orientation);
+		float ey = ebt_eval_yaw(r.joints[EB_JOINT_CHEST].pose.orientation);
+		out->truth_yaw[k] = ty;
+		out->estimate_yaw[k] = ey;
+		glm_vec3_copy((vec3){-sinf(ty), 0.0f, -cosf(ty)}, yaw_t[k]);
+		glm_vec3_copy((vec3){-sinf(ey), 0.0f, -cosf(ey)}, yaw_e[k]);
+	}
+
+	eb_calibration_event e;
+	out->calibration_reason = EB_CALIBRATION_REASON_NONE;
+	while (eb_avatar_poll_calibration_event(r.avatar, &e)) {
+		if (e.state == EB_CALIBRATION_COMPLETE)
+			out->calibrated = true;
+		if (e.state == EB_CALIBRATION_FAILED)
+			out->calibration_reason = e.reason;
+	}
+	out->body = eb_avatar_body(r.avatar);
+	summarise(out, scratch);
+	double shift;
+	out->summary.has_yaw_lag =
+		ebt_eval_lag(yaw_t, yaw_e, frames, 1, (int)(LAG_WINDOW_SECONDS * out->frame_rate), &shift);
+	out->summary.yaw_lag_ms = out->summary.has_yaw_lag ? 1000.0 * shift / out->frame_rate : 0.0;
+	bool ok = motion_measures(out);
+	eb_avatar_destroy(r.avatar);
+	free(scratch);
+	free(yaw_t);
+	free(yaw_e);
+	if (!ok) {
+		snprintf(err, err_size, "%s: out of memory", clip->name);
+		ebt_eval_result_fini(out);
+	}
+	return ok;
+}
+
+void ebt_eval_result_fini(ebt_eval_result *result)
+{
+	for (int m = 0; m < EBT_EVAL_METRIC_COUNT; m++)
+		free(result->error[m]);
+	free(result->estimate);
+	free(result->truth);
+	free(result->estimate_yaw);
+	free(result->truth_yaw);
+	memset(result, 0, sizeof(*result));
+}
+
+bool ebt_eval_pool(const ebt_eval_result *results, size_t count, ebt_eval_summary *out)
+{
+	memset(out, 0, sizeof(*out));
+	size_t frames = 0;
+	for (size_t c = 0; c < count; c++)
+		frames += results[c].frames;
+	float *all = malloc(2 * frames * sizeof(float) + 1);
+	if (all == NULL)
+		return false;
+	for (int m = 0; m < EBT_EVAL_METRIC_COUNT; m++) {
+		size_t per = (size_t)ebt_eval_metric_per_frame((ebt_eval_metric)m), n = 0;
+		for (size_t c = 0; c < count; c++) {
+			memcpy(all + n, results[c].error[m], results[c].frames * per * sizeof(float));
+			n += results[c].frames * per;
+		}
+		out->stats[m] = ebt_eval_summarise(all, n, all);
+	}
+	free(all);
+	double jerk_e = 0.0, jerk_t = 0.0, lag = 0.0, yaw_lag = 0.0, lag_w = 0.0, yaw_w = 0.0;
+	for (size_t c = 0; c < count; c++) {
+		const ebt_eval_result *r = &results[c];
+		double w = (double)r->frames;
+		jerk_e += w * r->jerk_estimate;
+		jerk_t += w * r->jerk_truth;
+		if (r->summary.has_lag) {
+			lag += w * r->summary.lag_ms;
+			lag_w += w;
+		}
+		if (r->summary.has_yaw_lag) {
+			yaw_lag += w * r->summary.yaw_lag_ms;
+			yaw_w += w;
+		}
+	}
+	out->jitter = jerk_t > 0.0 ? jerk_e / jerk_t : 0.0;
+	out->has_lag = lag_w > 0.0;
+	out->lag_ms = out->has_lag ? lag / lag_w : 0.0;
+	out->has_yaw_lag = yaw_w > 0.0;
+	out->yaw_lag_ms = out->has_yaw_lag ? yaw_lag / yaw_w : 0.0;
+	out->reachable_share = frames > 0 ? (double)out->stats[EBT_EVAL_WRIST].count / (2.0 * frames) : 0.0;
+	return true;
+}
+
+void ebt_eval_worst_frames(const ebt_eval_result *result, int count, double apart_seconds,
+                           size_t *out_samples)
+{
+	const float *e = result->error[EBT_EVAL_ELBOW];
+	size_t n = 2 * result->frames;
+	double apart = apart_seconds * result->frame_rate;
+	for (int w = 0; w < count; w++) {
+		size_t best = (size_t)-1;
+		for (size_t i = 0; i < n; i++) {
+			if (!isfinite(e[i]) || (best != (size_t)-1 && e[i] <= e[best]))
+				continue;
+			bool near = false;
+			for (int p = 0; p < w && !near; p++)
+				near = out_samples[p] != (size_t)-1 &&
+				       fabs((double)(i / 2) - (double)(out_samples[p] / 2)) < apart;
+			if (!near)
+				best = i;
+		}
+		out_samples[w] = best;
+	}
+}

@@ -1,0 +1,85 @@
+/* One clip through one configuration: the avatar steps through the whole
+ * trace as it would for a user (calibrating from the T-pose at its start),
+ * and every motion frame is scored against the true joints. */
+#ifndef EMBODY_EVAL_RUN_H
+#define EMBODY_EVAL_RUN_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include <embody/avatar.h>
+
+#include "eval_clip.h"
+#include "eval_metrics.h"
+
+typedef enum ebt_eval_arm_method {
+	EBT_EVAL_ARMS_SOLVER = 0,        /* the avatar's own arms (config.arm_solver) */
+	EBT_EVAL_ARMS_BASELINE_TWO_BONE, /* eval_baseline.h */
+	EBT_EVAL_ARMS_BASELINE_CCD,
+	EBT_EVAL_ARMS_COUNT
+} ebt_eval_arm_method;
+
+/* "two_bone", "ccd", "fabrik" for the solver (by config.arm_solver), else
+ * "baseline_two_bone", "baseline_ccd". */
+const char *ebt_eval_arms_name(ebt_eval_arm_method method, eb_arm_solver_kind kind);
+
+typedef struct ebt_eval_setup {
+	ebt_eval_arm_method arms;
+	eb_config config;  /* arm_solver and forward chosen; everything else as the layer's default */
+	bool oracle;       /* eval_oracle.h instead of calibration */
+} ebt_eval_setup;
+
+typedef enum ebt_eval_metric {
+	EBT_EVAL_SHOULDER = 0, /* cm, per arm */
+	EBT_EVAL_ELBOW,        /* cm, per arm */
+	EBT_EVAL_WRIST,        /* mm, per arm, frames whose wrist target the arm can reach */
+	EBT_EVAL_WRIST_ALL,    /* mm, per arm, every frame */
+	EBT_EVAL_WRIST_ANGLE,  /* degrees, per arm: hand orientation */
+	EBT_EVAL_CHEST,        /* cm */
+	EBT_EVAL_NECK,         /* cm */
+	EBT_EVAL_YAW,          /* degrees: heading of the chest */
+	EBT_EVAL_METRIC_COUNT
+} ebt_eval_metric;
+
+/* "shoulder_cm", "elbow_cm", "wrist_mm", ... (the JSON keys). */
+const char *ebt_eval_metric_key(ebt_eval_metric metric);
+/* Samples per frame: 2 for the arm metrics (left, right), else 1. */
+int ebt_eval_metric_per_frame(ebt_eval_metric metric);
+
+typedef struct ebt_eval_summary {
+	ebt_eval_stats stats[EBT_EVAL_METRIC_COUNT];
+	double reachable_share; /* of arm samples whose wrist target is reachable */
+	double jitter;          /* mean elbow jerk over the truth's */
+	double lag_ms;          /* arm delay (elbows and wrists) by cross-correlation */
+	double yaw_lag_ms;      /* chest heading delay */
+	bool has_lag, has_yaw_lag;
+} ebt_eval_summary;
+
+typedef struct ebt_eval_result {
+	size_t frames;                        /* motion frames scored */
+	double frame_rate;
+	float *error[EBT_EVAL_METRIC_COUNT];  /* frames * per_frame samples, NaN = not scored */
+	vec3 *estimate;                       /* frames * EB_JOINT_COUNT, stage positions */
+	vec3 *truth;                          /* the same of the true joints */
+	float *estimate_yaw, *truth_yaw;      /* frames chest headings, radians (ebt_eval_yaw) */
+	ebt_eval_summary summary;
+	double jerk_estimate, jerk_truth;     /* mean elbow jerk, m/s^3 */
+	bool calibrated;                      /* calibration completed (oracle: false) */
+	eb_calibration_reason calibration_reason; /* why the last attempt failed, if it did */
+	eb_body body;                         /* body in force at the end */
+} ebt_eval_result;
+
+bool ebt_eval_run(const ebt_eval_clip *clip, const ebt_eval_setup *setup, ebt_eval_result *out_result,
+                  char *err, size_t err_size);
+void ebt_eval_result_fini(ebt_eval_result *result);
+
+/* The `count` arm samples (index 2 * frame + side) with the largest elbow
+ * error, largest first, each at least `apart_seconds` from those before;
+ * (size_t)-1 fills what cannot be found. */
+void ebt_eval_worst_frames(const ebt_eval_result *result, int count, double apart_seconds,
+                           size_t *out_samples);
+
+/* Statistics over several clips' samples together (frame-weighted). */
+bool ebt_eval_pool(const ebt_eval_result *results, size_t count, ebt_eval_summary *out_summary);
+
+#endif
