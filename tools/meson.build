@@ -92,3 +92,30 @@ monado_feed_exe = executable('monado-feed',
   include_directories: include_directories('monado-feed'),
   dependencies: [embody_trace_dep],
   install: true)
+
+# --- embody-eval [eval area]
+if cairo_dep.found()
+  embody_eval_inc = include_directories('eval')
+  embody_eval_lib = static_library('embody_eval',
+    files('eval/eval_metrics.c', 'eval/baseline_two_bone.c', 'eval/baseline_ccd.c',
+          'eval/eval_oracle.c', 'eval/eval_clip.c', 'eval/eval_run.c', 'eval/eval_json.c',
+          'eval/eval_plot.c'),
+    include_directories: embody_eval_inc,
+    dependencies: [embody_bvh_dep, embody_motion_dep, embody_view_dep, solver_dep, cjson_dep,
+                   cairo_dep, cglm_dep, m_dep],
+    pic: true)
+  embody_eval_dep = declare_dependency(link_with: embody_eval_lib,
+    include_directories: embody_eval_inc,
+    dependencies: [embody_bvh_dep, embody_motion_dep, embody_view_dep, solver_dep, cjson_dep,
+                   cairo_dep, cglm_dep, m_dep])
+  embody_eval_exe = executable('embody-eval', 'embody-eval.c',
+    dependencies: [embody_eval_dep],
+    install: true)
+endif
+
+# --- layer-bench [layer area]
+layer_bench_exe = executable('layer-bench',
+  files('layer-bench/layer_bench.c', 'layer-bench/stack_app.c'),
+  include_directories: [include_directories('layer-bench'), include_directories('../layer/include')],
+  dependencies: [openxr_loader_dep],
+  install: true)
