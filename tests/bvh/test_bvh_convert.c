@@ -265,6 +265,31 @@ static void test_naming_styles_give_the_same_truth(void **state)
 		assert_same_truth(&base, &other, 1e-5f, 1e-4f);
 		release(&other);
 	}
+	/* Mixamo's "mixamorig:" namespace in front of CMU-style names */
+	s.names = SYNTH_NAMES_CMU;
+	char *text = synth_bvh(&s);
+	size_t n = strlen(text) * 2;
+	char *prefixed = malloc(n);
+	assert_non_null(prefixed);
+	char *out = prefixed;
+	for (const char *p = text; *p != '\0'; p++) {
+		if (strncmp(p, "JOINT ", 6) == 0 || strncmp(p, "ROOT ", 5) == 0) {
+			size_t k = (size_t)(strchr(p, ' ') - p) + 1;
+			out += sprintf(out, "%.*smixamorig:", (int)k, p);
+			p += k - 1;
+		} else {
+			*out++ = *p;
+		}
+	}
+	*out = '\0';
+	converted mixamo = {0};
+	convert_text(prefixed, &o, &mixamo);
+	assert_string_equal(mixamo.file.joints[0].name, "mixamorig:Hips");
+	assert_string_equal(mixamo.info.mapping.preset, "cmu");
+	assert_same_truth(&base, &mixamo, 1e-5f, 1e-4f);
+	release(&mixamo);
+	free(prefixed);
+	free(text);
 	release(&base);
 }
 
