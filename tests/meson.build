@@ -184,6 +184,14 @@ test('layer_client_stack', executable('test_layer_client_stack', 'layer/test_cli
   depends: [embody_layer, replay_runtime, embody_client_exe],
   env: {'LSAN_OPTIONS': 'suppressions=' + meson.current_source_dir() / 'layer' / 'lsan.supp'},
   suite: 'layer', timeout: 300, is_parallel: false)
+# A short run: the avatar must be live in every round (the figures are in docs/performance.md).
+test('layer_bench_smoke', layer_bench_exe,
+  args: ['--runtime', meson.project_build_root() / 'tools' / 'replay-runtime' / 'embody_replay_runtime.json',
+    '--layers', meson.project_build_root() / 'manifest',
+    '--trace', meson.current_source_dir() / 'data' / 'cmu_01_01_short.trace.json', '--frames', '300', '--rounds', '1'],
+  depends: [embody_layer, replay_runtime],
+  env: {'LSAN_OPTIONS': 'suppressions=' + meson.current_source_dir() / 'layer' / 'lsan.supp'},
+  suite: 'layer', is_parallel: false)
 if add_languages('cpp', required: false, native: false)
   test('layer_header_cpp', executable('test_layer_header_cpp', 'layer/header_cpp.cpp',
       include_directories: layer_inc, dependencies: [openxr_headers_dep]),

@@ -1,4 +1,4 @@
-/* A minimal headless OpenXR application for the whole-stack tests: the real
+/* A minimal headless OpenXR application (whole-stack tests, layer-bench): the real
  * Khronos loader, the replay runtime, and whatever layers the environment
  * enables. It uses the avatar extension when asked to. */
 #ifndef EMBODY_TEST_STACK_APP_H
