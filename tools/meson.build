@@ -119,9 +119,3 @@ layer_bench_exe = executable('layer-bench',
   include_directories: [include_directories('layer-bench'), include_directories('../layer/include')],
   dependencies: [openxr_loader_dep],
   install: true)
-# --- layer-bench [layer area]
-layer_bench_exe = executable('layer-bench',
-  files('layer-bench/layer_bench.c', 'layer-bench/stack_app.c'),
-  include_directories: [include_directories('layer-bench'), include_directories('../layer/include')],
-  dependencies: [openxr_loader_dep],
-  install: true)
