@@ -12,6 +12,7 @@
 #include "config_sanitize.h"
 #include "pole.h"
 #include "pose.h"
+#include "shrug.h"
 #include "skeleton.h"
 
 #define EB_FLAGS_VALID (EB_JOINT_ORIENTATION_VALID | EB_JOINT_POSITION_VALID)
@@ -165,10 +166,12 @@ solve_arm(eb_avatar *a, eb_side side, const eb_pose *P_stage_wrist, bool tracked
 	eb_pose goal;
 	eb_arm_guard_step(&a->arm_guard[side], tracked, P_stage_wrist, &P_stage_body,
 	                  &a->P_body_relaxed[side], dt, &goal);
+	const float arm_length = a->proportions.upper_arm_length + a->proportions.lower_arm_length;
+	eb_shrug(&a->skeleton, side, goal.position, a->body_yaw, arm_length, out_joints);
 
 	eb_arm_goal g;
 	g.side = side;
-	glm_vec3_copy(P_stage_body.position, g.shoulder);
+	glm_vec3_copy(out_joints[jt[0]].position, g.shoulder);
 	glm_quat_copy((float *)chest->orientation, g.torso);
 	glm_vec3_copy(goal.position, g.wrist);
 	glm_quat_copy(goal.orientation, g.hand);
@@ -178,9 +181,9 @@ solve_arm(eb_avatar *a, eb_side side, const eb_pose *P_stage_wrist, bool tracked
 	eb_pole_frame frame;
 	glm_vec3_copy((float *)chest->position, frame.chest);
 	glm_quat_copy(P_stage_body.orientation, frame.body);
-	glm_vec3_copy(P_stage_body.position, frame.shoulder);
+	glm_vec3_copy(g.shoulder, frame.shoulder);
 	frame.shoulder_half_width = a->proportions.clavicle_length;
-	frame.arm_length = g.upper_length + g.lower_length;
+	frame.arm_length = arm_length;
 	eb_pole_target(side, &frame, g.wrist, g.pole, NULL);
 
 	const eb_arm_params params = {

@@ -43,6 +43,9 @@ static const ebt_key keys[] = {
 #define REFERENCE_HEIGHT 1.75f
 /* Eye height of the reference user, 0.936 H (Drillis & Contini). */
 #define EYE_HEIGHT (0.936f * REFERENCE_HEIGHT)
+/* Where the reference user's shoulder joints are, body frame. */
+#define SHOULDER_X 0.19f
+#define SHOULDER_Y 1.42f
 
 const char *
 ebt_scripted_motion_phase(double t)
@@ -106,15 +109,28 @@ ebt_scripted_motion(double t, const eb_body *body, const eb_config *config, eb_i
 	glm_quat_copy(q_view, out_input->head.orientation);
 	out_input->head_valid = true;
 
-	/* Controllers held in the neutral way (grip pitched 45° up), turned with the body. */
-	versor q_grip_neutral, q_grip;
+	/* Controllers held in the neutral way (grip pitched 45° up from the forearm),
+	 * the forearm turned halfway from straight ahead toward the reach direction. */
+	versor q_grip_neutral;
 	glm_quatv(q_grip_neutral, glm_rad(45.0f), (vec3){1.0f, 0.0f, 0.0f});
-	glm_quat_mul(q_body, q_grip_neutral, q_grip);
 	for (int side = 0; side < EB_SIDE_COUNT; side++) {
 		vec3 w;
 		glm_vec3_lerp((float *)a->wrist[side], (float *)b->wrist[side], s, w);
 		glm_vec3_scale(w, scale, w);
 		w[1] -= crouch;
+		vec3 shoulder = {(side == EB_SIDE_LEFT ? -SHOULDER_X : SHOULDER_X) * scale,
+		                 SHOULDER_Y * scale - crouch, 0.0f};
+		vec3 ahead = {0.0f, 0.0f, -1.0f}, reach, forearm;
+		glm_vec3_sub(w, shoulder, reach);
+		glm_vec3_normalize(reach);
+		glm_vec3_add(ahead, reach, forearm);
+		if (glm_vec3_norm2(forearm) < 1e-6f)
+			glm_vec3_copy(ahead, forearm);
+		glm_vec3_normalize(forearm);
+		versor q_aim, q_local, q_grip;
+		glm_quat_from_vecs(ahead, forearm, q_aim);
+		glm_quat_mul(q_aim, q_grip_neutral, q_local);
+		glm_quat_mul(q_body, q_local, q_grip);
 		glm_quat_rotatev(q_body, w, w);
 		/* grip = wrist - q_grip · p_grip_wrist */
 		vec3 offset;

@@ -10,6 +10,7 @@
 #include "input_guard.h"
 #include "pole.h"
 #include "proportions.h"
+#include "shrug.h"
 #include "skeleton.h"
 #include "solver_test_util.h"
 
@@ -179,6 +180,81 @@ test_placement_follows_the_head(void **state)
 	assert_float_equal(eb_head_yaw(q), 1.0f, 1e-3);
 }
 
+/* Reaching overhead lifts the shoulder a few centimetres, reaching far forward
+ * brings it forward; a hand at or below shoulder height in easy reach moves
+ * nothing; the clavicle keeps its length and the motion has no jumps. */
+static void
+test_shrug_follows_high_and_far_reaches(void **state)
+{
+	(void)state;
+	eb_proportions p;
+	eb_proportions_from_body(NULL, &p);
+	eb_skeleton s;
+	eb_skeleton_build(&p, &s);
+	const float arm = p.upper_arm_length + p.lower_arm_length;
+	const float yaw = 0.8f;
+	eb_pose head, rest[EB_JOINT_COUNT], j[EB_JOINT_COUNT];
+	eb_quat_yaw(yaw, head.orientation);
+	glm_vec3_copy((vec3){0.5f, 1.56f, 0.2f}, head.position);
+	eb_body_place(&s, &head, yaw, 0.05f, rest);
+	versor body;
+	eb_quat_yaw(yaw, body);
+	for (int side = 0; side < EB_SIDE_COUNT; side++) {
+		const float out = side == EB_SIDE_LEFT ? -1.0f : 1.0f;
+		eb_joint clav = side == EB_SIDE_LEFT ? EB_JOINT_LEFT_CLAVICLE : EB_JOINT_RIGHT_CLAVICLE;
+		const float *sh0 = rest[clav + 1].position;
+		vec3 local, wrist, moved;
+
+		/* Hand in front of the chest: nothing moves. */
+		memcpy(j, rest, sizeof(j));
+		glm_vec3_copy((vec3){out * 0.1f, -0.2f, -0.3f}, local);
+		glm_quat_rotatev(body, local, wrist);
+		glm_vec3_add(wrist, (float *)sh0, wrist);
+		eb_shrug(&s, (eb_side)side, wrist, yaw, arm, j);
+		assert_memory_equal(j, rest, sizeof(j));
+
+		/* Straight up: the shoulder rises, and goes out a little. */
+		glm_vec3_copy((vec3){0.0f, arm, 0.0f}, local);
+		glm_quat_rotatev(body, local, wrist);
+		glm_vec3_add(wrist, (float *)sh0, wrist);
+		memcpy(j, rest, sizeof(j));
+		eb_shrug(&s, (eb_side)side, wrist, yaw, arm, j);
+		glm_vec3_sub(j[clav + 1].position, (float *)sh0, moved);
+		printf("# side %d, hand overhead: shoulder up %.3f m\n", side, moved[1]);
+		assert_true(moved[1] > 0.04f && moved[1] < 0.1f);
+		assert_float_equal(tu_distance(j[clav + 1].position, j[clav].position),
+		                   glm_vec3_norm(s.rest_local[clav + 1].position), 1e-5);
+
+		/* Far forward at shoulder height: the shoulder comes forward. */
+		glm_vec3_copy((vec3){0.0f, 0.0f, -arm}, local);
+		glm_quat_rotatev(body, local, wrist);
+		glm_vec3_add(wrist, (float *)sh0, wrist);
+		memcpy(j, rest, sizeof(j));
+		eb_shrug(&s, (eb_side)side, wrist, yaw, arm, j);
+		glm_vec3_sub(j[clav + 1].position, (float *)sh0, moved);
+		versor inv;
+		glm_quat_conjugate(body, inv);
+		glm_quat_rotatev(inv, moved, moved);
+		printf("# side %d, hand far forward: shoulder forward %.3f m\n", side, -moved[2]);
+		assert_true(-moved[2] > 0.03f && -moved[2] < 0.1f);
+
+		/* Sweep the hand upward in 1 mm steps: the shoulder never jumps. */
+		vec3 prev;
+		float worst = 0.0f;
+		for (int i = 0; i <= 800; i++) {
+			glm_vec3_copy((vec3){out * 0.2f, -0.3f + 0.001f * i, -0.2f}, local);
+			glm_quat_rotatev(body, local, wrist);
+			glm_vec3_add(wrist, (float *)sh0, wrist);
+			memcpy(j, rest, sizeof(j));
+			eb_shrug(&s, (eb_side)side, wrist, yaw, arm, j);
+			if (i > 0 && tu_distance(prev, j[clav + 1].position) > worst)
+				worst = tu_distance(prev, j[clav + 1].position);
+			glm_vec3_copy(j[clav + 1].position, prev);
+		}
+		assert_true(worst < 0.0005f);
+	}
+}
+
 int
 main(void)
 {
@@ -187,6 +263,7 @@ main(void)
 		cmocka_unit_test(test_guard_rejects_unusable_poses),
 		cmocka_unit_test(test_arm_guard_holds_with_the_body_then_relaxes),
 		cmocka_unit_test(test_placement_follows_the_head),
+		cmocka_unit_test(test_shrug_follows_high_and_far_reaches),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
