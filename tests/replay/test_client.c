@@ -317,6 +317,44 @@ static void test_real_time_mode_and_bad_arguments(void **state)
 	assert_int_equal(r.status, 2);
 }
 
+/* Khronos' core validation layer between the client and the runtime finds
+ * nothing wrong with either, in every mode. */
+static void test_core_validation_finds_nothing(void **state)
+{
+	(void)state;
+	const char *const modes[] = {"", "--profile index", "--profile simple", "--no-suggest",
+	                             "--sync-zero", "--space local"};
+	char err_path[] = "/tmp/embody_test_client_cv_XXXXXX";
+	int fd = mkstemp(err_path);
+	assert_true(fd >= 0);
+	close(fd);
+	setenv("XR_ENABLE_API_LAYERS", "XR_APILAYER_LUNARG_core_validation", 1);
+	for (size_t m = 0; m < sizeof(modes) / sizeof(modes[0]); m++) {
+		char args[256];
+		snprintf(args, sizeof(args), "--frames 20 %s 2>'%s'", modes[m], err_path);
+		run r;
+		run_client(args, &r);
+		assert_int_equal(r.status, 0);
+		assert_int_equal(r.count, 20);
+		run_free(&r);
+		FILE *f = fopen(err_path, "r");
+		assert_non_null(f);
+		char line[1024];
+		int complaints = 0, banner = 0;
+		while (fgets(line, sizeof(line), f) != NULL) {
+			if (strstr(line, "Core Validation output type") != NULL)
+				banner++;
+			else
+				complaints++, fprintf(stderr, "core validation (%s): %s", modes[m], line);
+		}
+		fclose(f);
+		assert_int_equal(banner, 1); /* the layer really was there */
+		assert_int_equal(complaints, 0);
+	}
+	setenv("XR_ENABLE_API_LAYERS", "", 1);
+	remove(err_path);
+}
+
 int main(int argc, char **argv)
 {
 	if (argc != 2) {
@@ -331,6 +369,7 @@ int main(int argc, char **argv)
 		cmocka_unit_test(test_simple_profile),
 		cmocka_unit_test(test_no_suggest_no_sync_sync_zero),
 		cmocka_unit_test(test_real_time_mode_and_bad_arguments),
+		cmocka_unit_test(test_core_validation_finds_nothing),
 	};
 	return cmocka_run_group_tests(tests, setup, teardown);
 }
