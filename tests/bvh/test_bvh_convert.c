@@ -234,6 +234,8 @@ static void test_round_trip_matches_forward_kinematics(void **state)
 				compared++;
 			}
 		}
+		printf("%s: %d joint positions, at most %.2g m from forward kinematics\n",
+		       assimp_files[i], compared, worst);
 		if (worst > 0.001f)
 			fail_msg("%s: truth is %.5f m from forward kinematics", assimp_files[i], worst);
 		assert_true(compared > 100 * 12);

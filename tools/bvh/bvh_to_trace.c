@@ -102,13 +102,21 @@ static void buffers_copy(const pose_buffers *from, pose_buffers *to, int n)
 	memcpy(to->position, from->position, (size_t)n * sizeof(vec3));
 }
 
+/* Slerp the short way round. Nearly equal rotations (where cglm's slerp
+ * returns `from` once the float dot product rounds to 1) are nlerped. */
 static void slerp_shortest(const versor from, const versor to, float u, versor out)
 {
 	versor target;
 	glm_quat_copy((float *)to, target);
-	if (glm_quat_dot((float *)from, target) < 0.0f)
+	float dot = glm_quat_dot((float *)from, target);
+	if (dot < 0.0f) {
 		glm_vec4_negate(target);
-	glm_quat_slerp((float *)from, target, u, out);
+		dot = -dot;
+	}
+	if (dot > 0.9995f)
+		glm_quat_nlerp((float *)from, target, u, out);
+	else
+		glm_quat_slerp((float *)from, target, u, out);
 	glm_quat_normalize(out);
 }
 
@@ -132,6 +140,9 @@ static void sample_clip(converter *c, double clip, pose_buffers *out)
 {
 	const bvh_file *f = c->file;
 	double x = clip / f->frame_time;
+	double nearest = floor(x + 0.5);
+	if (fabs(x - nearest) < 1e-6) /* on a file frame: no interpolation at all */
+		x = nearest;
 	int i0 = (int)floor(x);
 	double u = x - i0;
 	if (i0 < 0) {
