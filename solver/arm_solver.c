@@ -74,8 +74,8 @@ static eb_arm_params sanitize_params(const eb_arm_params *params)
 static int run_kind(eb_arm_solver_state *state, eb_arm_solver_kind kind, const eb_arm_goal *goal,
                     const eb_arm_params *params, float dt, eb_arm_chain *out_chain)
 {
-	const eb_arm_chain *warm_local = NULL;
-	eb_arm_chain warm;
+	const eb_arm_chain *warm_local = NULL, *start_local = NULL;
+	eb_arm_chain warm, start, solution;
 	int iterations = 0;
 
 	if (state->warm_valid[kind])
@@ -87,7 +87,12 @@ static int run_kind(eb_arm_solver_state *state, eb_arm_solver_kind kind, const e
 
 	switch (kind) {
 	case EB_ARM_SOLVER_CCD:
-		iterations = eb_ccd_solve(goal, params, warm_local ? &warm : NULL, dt, out_chain);
+		start_local = state->warm_valid[kind] ? &state->ccd_solution : warm_local;
+		if (start_local)
+			eb_arm_chain_to_stage(goal, start_local, &start);
+		iterations = eb_ccd_solve(goal, params, start_local ? &start : NULL,
+		                          warm_local ? &warm : NULL, dt, &solution, out_chain);
+		eb_arm_chain_to_local(goal, &solution, &state->ccd_solution);
 		break;
 	case EB_ARM_SOLVER_FABRIK:
 		iterations = eb_fabrik_solve(goal, params, warm_local ? &warm : NULL, out_chain);

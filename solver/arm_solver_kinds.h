@@ -10,9 +10,13 @@
 
 int eb_two_bone_solve(const eb_arm_goal *goal, const eb_arm_chain *warm, eb_arm_chain *out_chain);
 
-/* dt drives the optional damping (params->ccd_damping_seconds). */
+/* Iterates from `warm` (its previous undamped solution) to out_solution;
+ * with params->ccd_damping_seconds > 0, out_shown follows it from `shown`
+ * (the previous damped pose; NULL: no history, no damping) with that time
+ * constant over dt. */
 int eb_ccd_solve(const eb_arm_goal *goal, const eb_arm_params *params, const eb_arm_chain *warm,
-                 float dt, eb_arm_chain *out_chain);
+                 const eb_arm_chain *shown, float dt, eb_arm_chain *out_solution,
+                 eb_arm_chain *out_shown);
 
 int eb_fabrik_solve(const eb_arm_goal *goal, const eb_arm_params *params, const eb_arm_chain *warm,
                     eb_arm_chain *out_chain);

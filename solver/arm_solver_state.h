@@ -23,6 +23,7 @@ typedef struct eb_arm_solver_state {
 	eb_arm_pose output_pose;                  /* previous output, stage */
 	eb_arm_chain warm[EB_ARM_SOLVER_COUNT];   /* each solver's own previous result, torso-relative */
 	bool warm_valid[EB_ARM_SOLVER_COUNT];     /* solver ran in the previous step */
+	eb_arm_chain ccd_solution;                /* CCD's undamped result: where its iterations start */
 	bool blending;
 	bool blend_from_frozen;                   /* a switch during a blend: fade from a snapshot */
 	eb_arm_solver_kind blend_from;            /* else: the old solver keeps running until faded out */

@@ -149,7 +149,8 @@ static float flexion_for_reach(const eb_arm_goal *goal, float dist)
 }
 
 int eb_ccd_solve(const eb_arm_goal *goal, const eb_arm_params *params, const eb_arm_chain *warm,
-                 float dt, eb_arm_chain *out_chain)
+                 const eb_arm_chain *shown, float dt, eb_arm_chain *out_solution,
+                 eb_arm_chain *out_shown)
 {
 	const eb_joint_limits *limits = eb_joint_limits_default();
 	float dist = glm_vec3_distance((float *)goal->wrist, (float *)goal->shoulder);
@@ -175,7 +176,7 @@ int eb_ccd_solve(const eb_arm_goal *goal, const eb_arm_params *params, const eb_
 		iterations = 1;
 	}
 
-	while (iterations < params->max_iterations &&
+	while (dist < goal->upper_length + goal->lower_length && iterations < params->max_iterations &&
 	       glm_vec3_distance2(arm.wrist, (float *)goal->wrist) > tolerance2) {
 		iterations++;
 		if (arm.chain.elbow < EB_CCD_STUCK_ELBOW && unstick > EB_CCD_STUCK_ELBOW) {
@@ -196,12 +197,16 @@ int eb_ccd_solve(const eb_arm_goal *goal, const eb_arm_params *params, const eb_
 		limit_shoulder(goal, limits, &arm);
 	}
 
-	if (warm && params->ccd_damping_seconds > 0.0f) {
+	*out_solution = arm.chain;
+	if (shown && params->ccd_damping_seconds > 0.0f) {
+		/* a first-order low-pass of the solution: exp(-dt/tau) composes
+		 * across frames, so any frame rate gives the same motion */
 		float follow = 1.0f - expf(-dt / params->ccd_damping_seconds);
 
-		eb_arm_chain_mix(warm, &arm.chain, follow, &arm.chain);
-		eb_limit_shoulder(limits, goal->side, (float *)goal->torso, arm.chain.upper);
+		eb_arm_chain_mix(shown, &arm.chain, follow, out_shown);
+		eb_limit_shoulder(limits, goal->side, (float *)goal->torso, out_shown->upper);
+	} else {
+		*out_shown = arm.chain;
 	}
-	*out_chain = arm.chain;
 	return iterations;
 }
