@@ -72,7 +72,8 @@ typedef struct ebl_shm_block {
 	_Atomic uint32_t state;        /* EBL_SHM_STATE_* */
 	uint32_t reserved0;
 	uint32_t joint_ids[EBL_SHM_MAX_JOINTS]; /* eb_joint of each slot */
-	uint8_t reserved1[24];
+	uint64_t writer_start_ticks;   /* the writer's start time (/proc/<pid>/stat field 22); 0 = unknown */
+	uint8_t reserved1[16];
 
 	/* Sequence lock. Even: `frame` is stable; odd: a publish is under way.
 	 * 0 means nothing has been published yet. The writer stores seq+1, then a
@@ -108,6 +109,7 @@ _Static_assert(offsetof(ebl_shm_block, joint_count) == 20, "block layout");
 _Static_assert(offsetof(ebl_shm_block, created_realtime_ns) == 24, "block layout");
 _Static_assert(offsetof(ebl_shm_block, state) == 32, "block layout");
 _Static_assert(offsetof(ebl_shm_block, joint_ids) == 40, "block layout");
+_Static_assert(offsetof(ebl_shm_block, writer_start_ticks) == 296, "block layout");
 _Static_assert(offsetof(ebl_shm_block, sequence) == 320, "block layout");
 _Static_assert(offsetof(ebl_shm_block, frame) == 328, "block layout");
 _Static_assert(sizeof(ebl_shm_block) == 328 + sizeof(ebl_shm_frame), "block layout");

@@ -5,6 +5,7 @@
 
 #include <stdbool.h>
 #include <stddef.h>
+#include <stdint.h>
 #include <sys/types.h>
 
 #ifdef __cplusplus
@@ -27,6 +28,15 @@ bool ebl_shm_name_parse(const char *prefix, uid_t uid, const char *entry, pid_t 
 
 /* False once the process has exited (also while it is a zombie). */
 bool ebl_shm_pid_alive(pid_t pid);
+
+/* The process's start time in clock ticks after boot (/proc/<pid>/stat
+ * field 22); false if unknown. With the pid it names one process for the
+ * life of the system: pids are reused, pid and start time are not. */
+bool ebl_shm_process_start(pid_t pid, uint64_t *out_ticks);
+
+/* The writer of a block lives: its pid is alive and, when the block recorded
+ * one (nonzero), that pid's start time is the recorded one. */
+bool ebl_shm_writer_alive(pid_t pid, uint64_t start_ticks);
 
 #ifdef __cplusplus
 }

@@ -31,8 +31,8 @@ static int64_t clock_ns(clockid_t clock)
 	return (int64_t)ts.tv_sec * 1000000000 + ts.tv_nsec;
 }
 
-bool ebl_shm_block_init(ebl_shm_block *block, int32_t writer_pid, int64_t created_realtime_ns,
-	const uint32_t *joint_ids, uint32_t joint_count)
+bool ebl_shm_block_init(ebl_shm_block *block, int32_t writer_pid, uint64_t writer_start_ticks,
+	int64_t created_realtime_ns, const uint32_t *joint_ids, uint32_t joint_count)
 {
 	if (joint_count > EBL_SHM_MAX_JOINTS || (joint_count > 0 && joint_ids == NULL))
 		return false;
@@ -43,6 +43,7 @@ bool ebl_shm_block_init(ebl_shm_block *block, int32_t writer_pid, int64_t create
 	block->writer_pid = writer_pid;
 	block->joint_count = joint_count;
 	block->created_realtime_ns = created_realtime_ns;
+	block->writer_start_ticks = writer_start_ticks;
 	for (uint32_t i = 0; i < joint_count; i++)
 		block->joint_ids[i] = joint_ids[i];
 	atomic_init(&block->sequence, 0);
@@ -76,9 +77,26 @@ void ebl_shm_block_publish(ebl_shm_block *block, const ebl_shm_update *update, i
 	atomic_store_explicit(&block->sequence, seq + 2, memory_order_release);
 }
 
-/* Removes this user's blocks under `prefix` whose writer is gone, and any
- * under our own pid: no writer of this process holds it (checked by the
- * caller), so a crashed earlier process with our pid left it. */
+/* The writer start time a block recorded; 0 when it cannot be read (then
+ * only the pid is checked). */
+static uint64_t recorded_start_ticks(const char *name)
+{
+	int fd = shm_open(name, O_RDONLY | O_CLOEXEC, 0);
+	if (fd < 0)
+		return 0;
+	ebl_shm_block header;
+	ssize_t n = pread(fd, &header, offsetof(ebl_shm_block, sequence), 0);
+	close(fd);
+	if (n != (ssize_t)offsetof(ebl_shm_block, sequence) || header.magic != EBL_SHM_MAGIC ||
+	    header.version != EBL_SHM_VERSION)
+		return 0;
+	return header.writer_start_ticks;
+}
+
+/* Removes this user's blocks under `prefix` whose writer is gone (its pid
+ * dead or reused by another process), and any under our own pid: no writer
+ * of this process holds it (checked by the caller), so a crashed earlier
+ * process with our pid left it. */
 static void remove_stale_blocks(const char *prefix, uid_t uid, pid_t self)
 {
 	DIR *dir = opendir(EBL_SHM_DIRECTORY);
@@ -89,11 +107,12 @@ static void remove_stale_blocks(const char *prefix, uid_t uid, pid_t self)
 		pid_t pid;
 		if (!ebl_shm_name_parse(prefix, uid, entry->d_name, &pid))
 			continue;
-		if (pid != self && ebl_shm_pid_alive(pid))
-			continue;
 		char name[EBL_SHM_NAME_MAX];
-		if (ebl_shm_name_format(prefix, uid, pid, name, sizeof(name)))
-			shm_unlink(name);
+		if (!ebl_shm_name_format(prefix, uid, pid, name, sizeof(name)))
+			continue;
+		if (pid != self && ebl_shm_writer_alive(pid, recorded_start_ticks(name)))
+			continue;
+		shm_unlink(name);
 	}
 	closedir(dir);
 }
@@ -151,7 +170,9 @@ int ebl_shm_writer_create(const char *prefix, const uint32_t *joint_ids, uint32_
 	close(fd);
 	w->block = map;
 	/* Writing every byte here also faults every page in, so publish never does. */
-	ebl_shm_block_init(w->block, (int32_t)pid, clock_ns(CLOCK_REALTIME), joint_ids, joint_count);
+	uint64_t start_ticks = 0;
+	ebl_shm_process_start(pid, &start_ticks);
+	ebl_shm_block_init(w->block, (int32_t)pid, start_ticks, clock_ns(CLOCK_REALTIME), joint_ids, joint_count);
 
 	w->next_live = live_writers;
 	live_writers = w;

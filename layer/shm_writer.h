@@ -46,10 +46,11 @@ const char *ebl_shm_writer_name(const ebl_shm_writer *writer); /* "/embody-1000-
 ebl_shm_block *ebl_shm_writer_block(ebl_shm_writer *writer);
 
 /* The same on caller-owned memory (tests, fuzzing, other transports).
- * init fills the immutable header and zeroes the rest; false if
+ * init fills the immutable header (writer_start_ticks: see
+ * ebl_shm_process_start, 0 = unknown) and zeroes the rest; false if
  * joint_count > EBL_SHM_MAX_JOINTS. */
-bool ebl_shm_block_init(ebl_shm_block *block, int32_t writer_pid, int64_t created_realtime_ns,
-	const uint32_t *joint_ids, uint32_t joint_count);
+bool ebl_shm_block_init(ebl_shm_block *block, int32_t writer_pid, uint64_t writer_start_ticks,
+	int64_t created_realtime_ns, const uint32_t *joint_ids, uint32_t joint_count);
 void ebl_shm_block_publish(ebl_shm_block *block, const ebl_shm_update *update, int64_t monotonic_ns);
 
 #ifdef __cplusplus

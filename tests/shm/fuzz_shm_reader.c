@@ -43,7 +43,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	ebl_shm_block *block = malloc(sizeof(*block));
 	uint32_t ids[EB_JOINT_COUNT];
 	test_joint_ids(ids);
-	ebl_shm_block_init(block, 77, 1, ids, EB_JOINT_COUNT);
+	ebl_shm_block_init(block, 77, 0, 1, ids, EB_JOINT_COUNT);
 	eb_joint_state joints[EB_JOINT_COUNT];
 	ebl_shm_update update;
 	for (uint64_t n = 1; n <= 2; n++) {

@@ -19,7 +19,7 @@ static ebl_shm_block *new_block(void)
 	assert_non_null(b);
 	uint32_t ids[EB_JOINT_COUNT];
 	test_joint_ids(ids);
-	assert_true(ebl_shm_block_init(b, 4242, 123, ids, EB_JOINT_COUNT));
+	assert_true(ebl_shm_block_init(b, 4242, 0, 123, ids, EB_JOINT_COUNT));
 	return b;
 }
 
@@ -219,8 +219,8 @@ static void test_init_refuses_too_many_joints(void **state)
 	(void)state;
 	ebl_shm_block *b = malloc(sizeof(*b));
 	uint32_t ids[EBL_SHM_MAX_JOINTS + 1] = {0};
-	assert_false(ebl_shm_block_init(b, 1, 0, ids, EBL_SHM_MAX_JOINTS + 1));
-	assert_true(ebl_shm_block_init(b, 1, 0, ids, EBL_SHM_MAX_JOINTS));
+	assert_false(ebl_shm_block_init(b, 1, 0, 0, ids, EBL_SHM_MAX_JOINTS + 1));
+	assert_true(ebl_shm_block_init(b, 1, 0, 0, ids, EBL_SHM_MAX_JOINTS));
 	free(b);
 }
 

@@ -274,6 +274,57 @@ static void test_reader_follows_across_writer_restart(void **state)
 	reap(third);
 }
 
+/* Writes a block image claiming `pid` with `start_ticks` under that pid's name. */
+static void fake_block(pid_t pid, uint64_t start_ticks, char *out_name, size_t size)
+{
+	assert_true(ebl_shm_name_format(prefix, getuid(), pid, out_name, size));
+	ebl_shm_block *image = calloc(1, sizeof(*image));
+	uint32_t ids[EB_JOINT_COUNT];
+	test_joint_ids(ids);
+	assert_true(ebl_shm_block_init(image, (int32_t)pid, start_ticks, 1, ids, EB_JOINT_COUNT));
+	int fd = shm_open(out_name, O_RDWR | O_CREAT | O_TRUNC, 0600);
+	assert_true(fd >= 0);
+	assert_int_equal(write(fd, image, sizeof(*image)), (ssize_t)sizeof(*image));
+	close(fd);
+	free(image);
+}
+
+/* A crashed writer's pid taken by another process: pid alone says "alive",
+ * pid and start time say "gone". */
+static void test_a_reused_pid_is_a_gone_writer(void **state)
+{
+	(void)state;
+	pid_t other = getppid(); /* alive, and not a writer */
+	uint64_t ticks;
+	assert_true(ebl_shm_process_start(other, &ticks));
+	uint64_t own;
+	assert_true(ebl_shm_process_start(getpid(), &own));
+	assert_true(ebl_shm_writer_alive(other, ticks));
+	assert_false(ebl_shm_writer_alive(other, ticks + 1));
+	assert_true(ebl_shm_writer_alive(other, 0));
+
+	char stale[EBL_SHM_NAME_MAX], live[EBL_SHM_NAME_MAX];
+	fake_block(other, ticks + 1, stale, sizeof(stale));
+	ebt_shm_reader *r;
+	ebt_shm_error e;
+	assert_int_equal(ebt_shm_reader_open_pid(prefix, other, &r, &e), EBT_SHM_WRITER_GONE);
+	assert_non_null(strstr(e.message, "another process"));
+	/* the next writer removes it */
+	ebl_shm_writer *w = create_writer();
+	assert_int_equal(ebl_shm_writer_block(w)->writer_start_ticks, own);
+	assert_false(name_exists(stale));
+	ebl_shm_writer_destroy(w);
+
+	/* with the right start time the same block is a live writer's: kept */
+	fake_block(other, ticks, live, sizeof(live));
+	assert_int_equal(ebt_shm_reader_open_pid(prefix, other, &r, &e), EBT_SHM_OK);
+	ebt_shm_reader_close(r);
+	w = create_writer();
+	assert_true(name_exists(live));
+	ebl_shm_writer_destroy(w);
+	shm_unlink(live);
+}
+
 /* Corrupts a live block's header through a second mapping. */
 static void with_header(ebl_shm_writer *w, void (*change)(ebl_shm_block *))
 {
@@ -340,6 +391,7 @@ int main(void)
 		cmocka_unit_test(test_newest_block_is_found_without_a_pid),
 		cmocka_unit_test(test_crashed_writer_is_detected_and_its_block_replaced),
 		cmocka_unit_test(test_reader_follows_across_writer_restart),
+		cmocka_unit_test(test_a_reused_pid_is_a_gone_writer),
 		cmocka_unit_test(test_mismatched_real_blocks_give_clean_errors),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);

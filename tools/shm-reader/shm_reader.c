@@ -21,6 +21,7 @@ struct ebt_shm_reader {
 	size_t map_size;
 	bool check_pid;
 	int32_t writer_pid;
+	uint64_t writer_start_ticks;
 	uint32_t joint_count;
 	uint32_t joint_ids[EBL_SHM_MAX_JOINTS];
 	int64_t created_realtime_ns;
@@ -120,6 +121,7 @@ static ebt_shm_status validate(ebt_shm_reader *r, const void *bytes, size_t size
 	r->joint_count = joint_count;
 	memcpy(r->joint_ids, b->joint_ids, sizeof(r->joint_ids));
 	memcpy(&r->created_realtime_ns, &b->created_realtime_ns, sizeof(r->created_realtime_ns));
+	memcpy(&r->writer_start_ticks, &b->writer_start_ticks, sizeof(r->writer_start_ticks));
 	r->block = b;
 	return EBT_SHM_OK;
 }
@@ -195,9 +197,10 @@ static ebt_shm_status open_name(const char *name, pid_t expected_pid, ebt_shm_re
 		goto out;
 	}
 	r->check_pid = true;
-	if (!ebl_shm_pid_alive(r->writer_pid)) {
-		s = fail(out_error, EBT_SHM_WRITER_GONE, 0, "the writer of %s (pid %d) has exited without closing it",
-			name, r->writer_pid);
+	if (!ebl_shm_writer_alive(r->writer_pid, r->writer_start_ticks)) {
+		s = fail(out_error, EBT_SHM_WRITER_GONE, 0, ebl_shm_pid_alive(r->writer_pid)
+			? "the writer of %s (pid %d) has exited without closing it; the pid now names another process"
+			: "the writer of %s (pid %d) has exited without closing it", name, r->writer_pid);
 		goto out;
 	}
 out:
@@ -301,7 +304,7 @@ static ebt_shm_status writer_gone_or(ebt_shm_reader *r, ebt_shm_status otherwise
 {
 	if (atomic_load_explicit(&r->block->state, memory_order_acquire) == EBL_SHM_STATE_CLOSED)
 		return EBT_SHM_WRITER_GONE;
-	if (r->check_pid && !ebl_shm_pid_alive(r->writer_pid))
+	if (r->check_pid && !ebl_shm_writer_alive(r->writer_pid, r->writer_start_ticks))
 		return EBT_SHM_WRITER_GONE;
 	return otherwise;
 }
