@@ -65,7 +65,9 @@ eb_config_init_default(eb_config *out_config)
 	grip_to_wrist_default(EB_SIDE_RIGHT, &c->grip_to_wrist[EB_SIDE_RIGHT]);
 
 	c->body_back_shift = 0.05f;
-	c->ccd_damping_seconds = 0.03f;
+	/* About a frame: over the scripted motion CCD then trails its target by
+	 * 1.5 mm mean, 8.5 mm worst (at 0.03 s: 4.4 mm, 20 mm). */
+	c->ccd_damping_seconds = 0.01f;
 	c->ik_max_iterations = 12;
 	c->ik_tolerance = 0.001f;
 	c->solver_blend_seconds = 0.25f;

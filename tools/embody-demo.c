@@ -1,5 +1,6 @@
 /* embody-demo: plays the scripted motion through the solver and prints the
  * joint positions once per second of motion. */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -9,6 +10,37 @@
 #include "embody/avatar.h"
 #include "scripted_motion.h"
 #include "solver_options.h"
+
+/* Counts the frames where a wrist target was in reach and where the wrist got
+ * there, and the worst bone-length error, for the closing summary line. */
+static void
+summarise(const eb_skeleton *skeleton, const eb_config *config, const eb_input *input,
+          const eb_joint_state *joints, long *reachable, long *on_target, float *worst_bone)
+{
+	for (int side = 0; side < EB_SIDE_COUNT; side++) {
+		eb_joint shoulder = side == EB_SIDE_LEFT ? EB_JOINT_LEFT_UPPER_ARM : EB_JOINT_RIGHT_UPPER_ARM;
+		float reach = glm_vec3_norm((float *)skeleton->rest_local[shoulder + 1].position) +
+		              glm_vec3_norm((float *)skeleton->rest_local[shoulder + 2].position);
+		vec3 target;
+		glm_quat_rotatev((float *)input->grip[side].orientation,
+		                 (float *)config->grip_to_wrist[side].position, target);
+		glm_vec3_add(target, (float *)input->grip[side].position, target);
+		if (glm_vec3_distance(target, (float *)joints[shoulder].pose.position) < 0.999f * reach) {
+			(*reachable)++;
+			if (glm_vec3_distance(target, (float *)joints[shoulder + 2].pose.position) < 0.001f)
+				(*on_target)++;
+		}
+	}
+	for (int j = 0; j < EB_JOINT_COUNT; j++) {
+		int p = skeleton->parent[j];
+		if (p < 0 || j == EB_JOINT_HIPS)
+			continue;
+		float want = glm_vec3_norm((float *)skeleton->rest_local[j].position);
+		float got = glm_vec3_distance((float *)joints[j].pose.position, (float *)joints[p].pose.position);
+		if (fabsf(got - want) > *worst_bone)
+			*worst_bone = fabsf(got - want);
+	}
+}
 
 int
 main(int argc, char **argv)
@@ -49,16 +81,21 @@ main(int argc, char **argv)
 	printf("embody solver demo: %s arms, %s body forward, %.2f m tall, %.2f m arm span, %.0f Hz\n",
 	       ebt_solver_name(config.arm_solver), ebt_estimator_name(config.forward), body.height,
 	       body.arm_span, rate);
+	printf("joint positions in metres, stage space (x right, y up, -z forward), once per second\n");
 	const double dt = 1.0 / rate;
+	const eb_skeleton *skeleton = eb_avatar_skeleton(avatar);
+	long reachable = 0, on_target = 0;
+	float worst_bone = 0.0f;
 	const long frames = (long)(seconds * rate + 0.5);
 	for (long f = 0; f <= frames; f++) {
 		double t = f * dt;
 		eb_input input;
 		ebt_scripted_motion(t, NULL, &config, &input);
 		eb_avatar_step(avatar, &input, (float)dt);
+		const eb_joint_state *joints = eb_avatar_joints(avatar);
+		summarise(skeleton, &config, &input, joints, &reachable, &on_target, &worst_bone);
 		if (f % (long)(rate + 0.5f) != 0)
 			continue;
-		const eb_joint_state *joints = eb_avatar_joints(avatar);
 		printf("\nt=%5.1f s  %-13s body yaw %6.1f°\n", t, ebt_scripted_motion_phase(t),
 		       glm_deg(eb_avatar_body_yaw(avatar)));
 		for (int j = 0; j < EB_JOINT_COUNT; j++) {
@@ -67,6 +104,9 @@ main(int argc, char **argv)
 			       (joints[j].flags & EB_JOINT_POSITION_TRACKED) ? "" : "  (not tracked)");
 		}
 	}
+	printf("\nsummary: wrist within 1 mm of its target in %ld of %ld frames where it was in reach;"
+	       " bones kept their length to %.1e m\n",
+	       on_target, reachable, worst_bone);
 	eb_avatar_destroy(avatar);
 	return 0;
 }
