@@ -164,17 +164,30 @@ void eb_arm_chain_rest(eb_arm_chain *out_chain)
 void eb_arm_chain_finish(const eb_arm_goal *goal, const eb_arm_chain *chain, eb_arm_pose *out_pose)
 {
 	const eb_joint_limits *limits = eb_joint_limits_default();
-	versor lower, hand;
+	vec3 axis, dir;
+	versor lower, lower_inv, local, swing, twist, clamped, share, hand;
 
-	eb_arm_chain_positions(goal, chain, out_pose->elbow, out_pose->wrist);
-	glm_quat_copy((float *)chain->upper, out_pose->upper);
-	glm_quat_normalize(out_pose->upper);
+	eb_arm_rest_axis(goal->side, axis);
+	glm_quat_normalize_to((float *)chain->upper, out_pose->upper);
 	eb_arm_chain_lower(goal->side, chain, lower);
-	glm_quat_copy((float *)goal->hand, hand);
-	glm_quat_normalize(hand);
-	eb_limit_wrist(limits, goal->side, lower, hand);
-	glm_quat_copy(hand, out_pose->hand);
-	eb_arm_twist_forearm(goal->side, lower, hand, out_pose->lower);
+	glm_quat_rotatev(out_pose->upper, axis, dir);
+	glm_vec3_copy((float *)goal->shoulder, out_pose->elbow);
+	glm_vec3_muladds(dir, goal->upper_length, out_pose->elbow);
+	glm_quat_rotatev(lower, axis, dir);
+	glm_vec3_copy(out_pose->elbow, out_pose->wrist);
+	glm_vec3_muladds(dir, goal->lower_length, out_pose->wrist);
+
+	/* the hand relative to the forearm: its swing limited, its twist shared */
+	glm_quat_conjugate(lower, lower_inv);
+	glm_quat_mul(lower_inv, (float *)goal->hand, local);
+	eb_swing_twist(local, axis, swing, twist);
+	eb_limit_wrist_swing(limits, swing);
+	glm_quat_mul(swing, twist, clamped);
+	glm_quat_mul(lower, clamped, hand);
+	glm_quat_normalize_to(hand, out_pose->hand);
+	eb_arm_twist_share(goal->side, twist, share);
+	glm_quat_mul(lower, share, out_pose->lower);
+	glm_quat_normalize(out_pose->lower);
 }
 
 void eb_quat_slerp_short(versor from, versor to, float t, versor out_q)

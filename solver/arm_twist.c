@@ -38,19 +38,16 @@ float eb_twist_angle(versor twist, vec3 axis)
 	return angle;
 }
 
-void eb_arm_twist_forearm(eb_side side, versor lower, versor hand, versor out_lower)
+void eb_arm_twist_share(eb_side side, versor twist, versor out_share)
 {
 	const float half_sqrt2 = 0.70710678f;               /* sin, cos of 45 deg */
 	const float sin_22_5 = 0.38268343f, cos_22_5 = 0.92387953f;
 	float sign = eb_arm_side_sign(side);
 	vec3 axis;
-	versor lower_inv, local, swing, twist, thumb_up_inv, from_thumb_up, share, half_thumb_up;
+	versor thumb_up_inv, from_thumb_up, half_thumb_up;
 	float norm;
 
 	eb_arm_rest_axis(side, axis);
-	glm_quat_conjugate(lower, lower_inv);
-	glm_quat_mul(lower_inv, hand, local);
-	eb_swing_twist(local, axis, swing, twist);
 	/* the twist measured from thumb-up (anatomical +90 deg), within +-180 deg */
 	glm_quat_init(thumb_up_inv, -axis[0] * sign * half_sqrt2, 0.0f, 0.0f, half_sqrt2);
 	glm_quat_mul(thumb_up_inv, twist, from_thumb_up);
@@ -61,7 +58,19 @@ void eb_arm_twist_forearm(eb_side side, versor lower, versor hand, versor out_lo
 	norm = glm_quat_norm(from_thumb_up);
 	glm_vec4_scale(from_thumb_up, 1.0f / norm, from_thumb_up);
 	glm_quat_init(half_thumb_up, axis[0] * sign * sin_22_5, 0.0f, 0.0f, cos_22_5);
-	glm_quat_mul(half_thumb_up, from_thumb_up, share);
+	glm_quat_mul(half_thumb_up, from_thumb_up, out_share);
+}
+
+void eb_arm_twist_forearm(eb_side side, versor lower, versor hand, versor out_lower)
+{
+	vec3 axis;
+	versor lower_inv, local, swing, twist, share;
+
+	eb_arm_rest_axis(side, axis);
+	glm_quat_conjugate(lower, lower_inv);
+	glm_quat_mul(lower_inv, hand, local);
+	eb_swing_twist(local, axis, swing, twist);
+	eb_arm_twist_share(side, twist, share);
 	glm_quat_mul(lower, share, out_lower);
 	glm_quat_normalize(out_lower);
 }

@@ -24,4 +24,8 @@ float eb_twist_angle(versor twist, vec3 axis);
  * about the forearm, which an arm cannot reach by forearm rotation alone. */
 void eb_arm_twist_forearm(eb_side side, versor lower, versor hand, versor out_lower);
 
+/* The same from the hand's twist about the rest axis relative to `lower`:
+ * the rotation to apply after `lower`. */
+void eb_arm_twist_share(eb_side side, versor twist, versor out_share);
+
 #endif

@@ -157,6 +157,11 @@ bool eb_limit_shoulder(const eb_joint_limits *limits, eb_side side, versor torso
 	return changed;
 }
 
+bool eb_limit_wrist_swing(const eb_joint_limits *limits, versor swing)
+{
+	return clamp_swing(swing, limits->sin_half_wrist_swing, limits->cos_half_wrist_swing);
+}
+
 float eb_limit_wrist_measure(eb_side side, versor lower, versor hand)
 {
 	vec3 axis, lower_axis, hand_axis;

@@ -55,6 +55,10 @@ bool eb_limit_shoulder(const eb_joint_limits *limits, eb_side side, versor torso
 /* Angle between the forearm axis and the hand's. */
 float eb_limit_wrist_measure(eb_side side, versor lower, versor hand);
 
+/* Clamps a swing of the hand relative to the forearm (a rotation moving the
+ * forearm axis) to the wrist's cone. */
+bool eb_limit_wrist_swing(const eb_joint_limits *limits, versor swing);
+
 /* Clamps the hand's swing relative to the (hinge-only) forearm `lower`. */
 bool eb_limit_wrist(const eb_joint_limits *limits, eb_side side, versor lower, versor hand);
 
