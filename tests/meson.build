@@ -55,13 +55,16 @@ foreach name : ['embody_layer', 'replay_runtime']
     monado_suite_depends += get_variable(name)
   endif
 endforeach
+# The Khronos loader's own leaks, as in the other whole-stack tests.
+monado_lsan_env = {'LSAN_OPTIONS': 'suppressions=' + meson.current_source_dir() / 'layer' / 'lsan.supp'}
 test('monado', find_program('monado/monado_suite.sh'), args: monado_suite_args,
-  depends: monado_suite_depends, suite: 'monado', is_parallel: false, timeout: 300)
+  depends: monado_suite_depends, env: monado_lsan_env,
+  suite: 'monado', is_parallel: false, timeout: 300)
 if is_variable('embody_client_exe') and is_variable('embody_dump_exe') and is_variable('bvh2trace_exe')
   test('monado_check', find_program('monado/test_monado_check.sh'),
     args: [monado_check_exe, embody_client_exe, embody_dump_exe, bvh2trace_exe,
       replay_runtime_manifest, meson.project_build_root() / 'manifest'],
-    depends: monado_suite_depends, suite: 'monado-feed', timeout: 120)
+    depends: monado_suite_depends, env: monado_lsan_env, suite: 'monado-feed', timeout: 120)
 endif
 
 # --- calibration and profile [calibration area]

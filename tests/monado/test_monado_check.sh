@@ -20,14 +20,19 @@ mkdir -p "$XDG_STATE_HOME" "$XDG_CONFIG_HOME"
 	fail "bvh2trace: $(cat "$work/bvh2trace.err")"
 export EMBODY_REPLAY_TRACE="$work/walk.json"
 
-# Without the layer, then with it (and its published avatar).
+# Without the layer, then with it, one trace frame per xrWaitFrame (so that
+# frame N is trace frame N in both, however slow a build is) ...
 unset XR_ENABLE_API_LAYERS
-"$client" --frames 60 >"$work/plain.jsonl" 2>"$work/plain.err" || fail "client without the layer: $(cat "$work/plain.err")"
+EMBODY_REPLAY_FAST=1 "$client" --frames 120 >"$work/plain.jsonl" 2>"$work/plain.err" ||
+	fail "client without the layer: $(cat "$work/plain.err")"
 export XR_ENABLE_API_LAYERS=XR_APILAYER_NOVENDOR_embody
-"$client" --frames 400 >"$work/layer.jsonl" 2>"$work/layer.err" &
+EMBODY_REPLAY_FAST=1 "$client" --frames 120 >"$work/layer.jsonl" 2>"$work/layer.err" ||
+	fail "client with the layer: $(cat "$work/layer.err")"
+# ... and in real time with the layer, its published avatar read while it runs.
+"$client" --frames 400 >"$work/paced.jsonl" 2>"$work/paced.err" &
 pid=$!
 "$dump" --follow --pid "$pid" --wait 20 --interval 20 >"$work/dump.jsonl" 2>"$work/dump.err" || true
-wait "$pid" || fail "client with the layer: $(tail -3 "$work/layer.err")"
+wait "$pid" || fail "client with the layer, real time: $(tail -3 "$work/paced.err")"
 
 expect_ok() { "$check" "$@" >"$work/out" 2>&1 || fail "monado_check $* failed on good data: $(cat "$work/out")"; }
 expect_fail() {
