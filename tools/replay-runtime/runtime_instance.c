@@ -40,18 +40,31 @@ XrResult ebr_two_call(uint32_t capacity, uint32_t *out_count, const void *array,
 	return XR_SUCCESS;
 }
 
-void ebr_event_push(ebr_instance *instance, const void *event, size_t size)
+static void event_append(ebr_instance *instance, const void *event, size_t size)
 {
-	if (instance->event_count == EBR_EVENT_CAPACITY) {
-		/* drop the oldest: a real queue is bounded too */
-		instance->event_head = (instance->event_head + 1) % EBR_EVENT_CAPACITY;
-		instance->event_count--;
-	}
 	uint32_t tail = (instance->event_head + instance->event_count) % EBR_EVENT_CAPACITY;
 	memset(&instance->events[tail], 0, sizeof(instance->events[tail]));
 	memcpy(&instance->events[tail].data, event,
 	       size < sizeof(XrEventDataBuffer) ? size : sizeof(XrEventDataBuffer));
 	instance->event_count++;
+}
+
+/* The queue is bounded: its last slot becomes an XrEventDataEventsLost that
+ * counts what did not fit, as the specification asks. */
+void ebr_event_push(ebr_instance *instance, const void *event, size_t size)
+{
+	if (instance->event_count == EBR_EVENT_CAPACITY) {
+		uint32_t last = (instance->event_head + instance->event_count - 1) % EBR_EVENT_CAPACITY;
+		((XrEventDataEventsLost *)&instance->events[last].data)->lostEventCount++;
+		return;
+	}
+	if (instance->event_count == EBR_EVENT_CAPACITY - 1) {
+		XrEventDataEventsLost lost = {.type = XR_TYPE_EVENT_DATA_EVENTS_LOST,
+		                              .lostEventCount = 1};
+		event_append(instance, &lost, sizeof(lost));
+		return;
+	}
+	event_append(instance, event, size);
 }
 
 void ebr_session_set_state(ebr_session *session, XrSessionState state)
