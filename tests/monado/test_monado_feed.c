@@ -387,6 +387,42 @@ static void test_refuses_a_hub_of_another_protocol(void **unused)
 	close(listener);
 }
 
+/* A listener that is not Monado: it closes after part of a packet, or before
+ * sending anything. The feeder says what happened and sends nothing. */
+static void test_hub_that_breaks_off(void **unused)
+{
+	(void)unused;
+	for (int variant = 0; variant < 2; variant++) {
+		uint16_t port;
+		int listener = listen_loopback(&port);
+		char port_text[16];
+		snprintf(port_text, sizeof(port_text), "%u", (unsigned)port);
+		const char *argv[] = {g_feeder, g_trace_path, "--port", port_text, NULL};
+		child c = spawn(argv);
+		int conn = accept_within(listener);
+		uint8_t half[100];
+		memset(half, 0, sizeof(half));
+		memcpy(half, "mndrmt3\0", 8);
+		if (variant == 0)
+			write_exactly(conn, half, sizeof(half)); /* then close */
+		else
+			shutdown(conn, SHUT_WR); /* nothing, then end of stream */
+		if (variant == 0)
+			close(conn);
+		char err[1024];
+		assert_int_equal(finish(&c, err, sizeof(err)), 1);
+		if (variant == 0) {
+			assert_non_null(strstr(err, "closed the connection after 100 bytes"));
+		} else {
+			assert_non_null(strstr(err, "reset packet"));
+			uint8_t byte;
+			assert_false(read_exactly(conn, &byte, 1));
+			close(conn);
+		}
+		close(listener);
+	}
+}
+
 static void test_no_hub(void **unused)
 {
 	(void)unused;
@@ -464,6 +500,7 @@ int main(int argc, char **argv)
 		cmocka_unit_test(test_realtime_mode_packets),
 		cmocka_unit_test(test_refuses_other_addresses),
 		cmocka_unit_test(test_refuses_a_hub_of_another_protocol),
+		cmocka_unit_test(test_hub_that_breaks_off),
 		cmocka_unit_test(test_no_hub),
 		cmocka_unit_test(test_bad_trace_and_arguments),
 	};
