@@ -4,6 +4,7 @@
 #include "hooks.h"
 #include "log.h"
 #include "profile.h"
+#include "profile_saver.h"
 
 /* Longest step the solver is given: a stall must not fling smoothing state. */
 #define EBL_MAX_STEP_SECONDS 0.25f
@@ -58,9 +59,12 @@ void ebl_avatar_collect_events(ebl_session *session)
 {
 	eb_calibration_event event;
 	while (eb_avatar_poll_calibration_event(session->avatar, &event)) {
-		if (event.state == EB_CALIBRATION_COMPLETE) {
-			session->profile_dirty = true;
-			session->profile_seated = event.seated;
+		if (event.state == EB_CALIBRATION_COMPLETE || event.reason == EB_CALIBRATION_REASON_OVERRIDE) {
+			ebl_profile profile;
+			ebl_profile_init(&profile);
+			profile.body = event.body;
+			profile.seated = event.seated;
+			ebl_profile_saver_request(&profile);
 		}
 		ebl_session_push_event(session, &event);
 	}

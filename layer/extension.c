@@ -227,7 +227,6 @@ XrResult XRAPI_CALL ebl_xrRequestAvatarCalibrationEMBODYX(XrAvatarTrackerEMBODYX
 			/* The solver emits the OVERRIDE event when the body changes. */
 			eb_avatar_set_body(session->avatar, &body);
 			ebl_avatar_collect_events(session);
-			session->profile_dirty = true;
 		} else {
 			eb_avatar_calibration_command(session->avatar, (eb_calibration_command)request->command);
 			ebl_avatar_collect_events(session);

@@ -1,12 +1,10 @@
 /* xrPollEvent: the runtime's events first, ours (calibration changes) when it
- * has none. Also where the layer notices focus, the interaction profile, and
- * saves a profile after a calibration (outside the frame calls). */
+ * has none. Also where the layer notices focus and the interaction profile. */
 #include <string.h>
 
 #include "avatar_bridge.h"
 #include "hooks.h"
 #include "log.h"
-#include "profile.h"
 
 static void log_interaction_profile(ebl_session *session)
 {
@@ -37,34 +35,6 @@ static void observe(ebl_instance *instance, const XrEventDataBuffer *event)
 		ebl_session *session = ebl_session_find(changed->session);
 		if (session && session->instance == instance && instance->actions_ok && !session->profile_logged)
 			log_interaction_profile(session);
-	}
-}
-
-/* After a calibration: the new body goes to the profile file (never from a frame call). */
-static void save_profiles(ebl_instance *instance)
-{
-	int cursor = 0;
-	ebl_session *session;
-	while ((session = ebl_session_of_instance(instance, &cursor))) {
-		if (!session->profile_dirty || pthread_mutex_trylock(&session->lock) != 0)
-			continue;
-		ebl_profile profile;
-		ebl_profile_init(&profile);
-		bool save = session->profile_dirty && session->avatar;
-		if (save) {
-			profile.body = eb_avatar_body(session->avatar);
-			profile.seated = session->profile_seated;
-		}
-		session->profile_dirty = false;
-		pthread_mutex_unlock(&session->lock);
-		char path[1024], err[256] = "";
-		if (!save || !ebl_profile_default_path(path, sizeof(path)))
-			continue;
-		if (ebl_profile_save(path, &profile, err, sizeof(err)) == EBL_PROFILE_OK)
-			EBL_INFO("profile saved to %s: height %.2f m, arm span %.2f m", path, profile.body.height,
-			         profile.body.arm_span);
-		else
-			EBL_WARN("profile: %s", err);
 	}
 }
 
@@ -100,8 +70,6 @@ XrResult XRAPI_CALL ebl_xrPollEvent(XrInstance instance, XrEventDataBuffer *even
 	ebl_instance *record = ebl_instance_find(instance);
 	if (!record)
 		EBL_PASS_UNKNOWN(PollEvent, instance, event);
-	if (record->active)
-		save_profiles(record);
 	XrResult result = record->next.PollEvent(instance, event);
 	/* Profile changes that only our own suggestions caused stay with us. */
 	while (result == XR_SUCCESS && event && event->type == XR_TYPE_EVENT_DATA_INTERACTION_PROFILE_CHANGED &&

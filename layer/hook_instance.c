@@ -3,6 +3,7 @@
 
 #include "hooks.h"
 #include "log.h"
+#include "profile_saver.h"
 
 void ebl_instance_start(ebl_instance *instance, const XrInstanceCreateInfo *info)
 {
@@ -43,6 +44,7 @@ XrResult XRAPI_CALL ebl_xrDestroyInstance(XrInstance instance)
 	ebl_session *session;
 	while ((session = ebl_session_of_instance(record, &cursor)))
 		ebl_session_release(session);
+	ebl_profile_saver_flush();
 	/* The runtime destroys the action set with the instance. */
 	PFN_xrDestroyInstance destroy = record->next.DestroyInstance;
 	ebl_instance_remove(record);

@@ -45,6 +45,7 @@ layer_sources = files(
   'hook_session.c',
   'instance.c',
   'negotiate.c',
+  'profile_saver.c',
   'session.c',
   'shm_session.c',
 )

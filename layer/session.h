@@ -42,8 +42,6 @@ typedef struct ebl_session {
 
 	eb_avatar *avatar; /* NULL: avatar inactive */
 	eb_calibration_config calibration; /* the buttons the solver listens to */
-	bool profile_dirty; /* a calibration finished: save the profile off the frame path */
-	bool profile_seated;
 	bool stepped;
 	XrTime stepped_time;
 	bool step_active; /* head and at least one grip located at the last step */

@@ -571,10 +571,10 @@ static void calibration_follows_the_presses(void **state)
 	float arm_after = upper_arm_length(&app);
 	print_message("upper arm %.4f m -> %.4f m, height %.3f m\n", arm_before, arm_after, height);
 	assert_true(arm_after > arm_before + 0.005f);
-	/* the profile is saved off the frame calls (at the next xrPollEvent) */
+	/* the profile is saved on the layer's own thread; xrDestroyInstance waits for it */
+	stack_app_close(&app);
 	struct stat st;
 	assert_int_equal(stat(profile_path, &st), 0);
-	stack_app_close(&app);
 
 	/* The next session starts from the saved profile. */
 	assert_int_equal(stack_app_open(&app, true, "/interaction_profiles/oculus/touch_controller"), XR_SUCCESS);

@@ -3,7 +3,8 @@
  * layer and with it, alternating for several rounds; with the layer the app
  * also reads the avatar every frame (xrLocateAvatarJointsEMBODYX in STAGE),
  * so the figure includes the solver step and the layer's extra runtime calls.
- * Prints the per-round figures, the medians, and last
+ * Time is the CPU time of the application's thread (the profile-saving
+ * thread is not the application's cost). Prints the per-round figures, the medians, and last
  * layer_overhead_us_per_frame=<N>. */
 #include <stdio.h>
 #include <stdlib.h>
@@ -15,10 +16,12 @@
 #define LAYER "XR_APILAYER_NOVENDOR_embody"
 #define MAX_ROUNDS 64
 
+/* CPU time of the application's thread: on a shared machine wall time mostly
+ * measures the other processes. */
 static double now_us(void)
 {
 	struct timespec ts;
-	clock_gettime(CLOCK_MONOTONIC, &ts);
+	clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
 	return (double)ts.tv_sec * 1e6 + (double)ts.tv_nsec * 1e-3;
 }
 
@@ -98,6 +101,15 @@ int main(int argc, char **argv)
 		        MAX_ROUNDS);
 		return 2;
 	}
+	/* Calibrations in the trace save a profile: never over the user's. */
+	char state_dir[] = "/tmp/layer-bench-XXXXXX";
+	if (!mkdtemp(state_dir)) {
+		perror("layer-bench: mkdtemp");
+		return 1;
+	}
+	setenv("XDG_STATE_HOME", state_dir, 1);
+	setenv("XDG_CONFIG_HOME", state_dir, 1);
+	unsetenv("EMBODY_CONFIG");
 	setenv("XR_RUNTIME_JSON", runtime, 1);
 	setenv("XR_API_LAYER_PATH", layers, 1);
 	setenv("EMBODY_REPLAY_TRACE", trace, 1);
@@ -117,5 +129,7 @@ int main(int argc, char **argv)
 	printf("without_us_per_frame=%.3f\n", median(without, rounds));
 	printf("with_us_per_frame=%.3f\n", median(with, rounds));
 	printf("layer_overhead_us_per_frame=%.3f\n", median(overhead, rounds));
-	return 0;
+	char command[64];
+	snprintf(command, sizeof(command), "rm -rf '%s'", state_dir);
+	return system(command) == 0 ? 0 : 1;
 }
