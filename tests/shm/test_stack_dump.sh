@@ -2,7 +2,8 @@
 # The whole stack: embody-client with the embody layer on the replay runtime
 # (playing CMU motion capture converted by bvh2trace) publishes the avatar;
 # embody-dump reads it while the client runs, embody-view draws what it read,
-# and the block is gone when the client ends. Config can turn it off.
+# and the block is gone when the client ends; embody-view also draws the
+# client's --avatar lines. Config can turn the block off.
 # args: embody-client embody-dump embody-view bvh2trace runtime-manifest layer-manifest-dir
 set -euo pipefail
 client=$1 dump=$2 view=$3 bvh2trace=$4
@@ -62,7 +63,14 @@ set -e
 [ "$code" -eq 2 ] || fail "embody-dump on a finished client exited $code, not 2 (no block)"
 grep -q "no block" "$work/dump.err" || fail "embody-dump said: $(cat "$work/dump.err")"
 
-# 3. Configuration turns the block off.
+# 3. The client's own --avatar lines (the extension, through the loader) draw too.
+EMBODY_REPLAY_FAST=1 "$client" --avatar --frames 200 >"$work/avatar.jsonl" 2>"$work/client.err" ||
+	fail "the client --avatar exited $?: $(tail -3 "$work/client.err")"
+"$view" --input "$work/avatar.jsonl" --frames 3 -o "$work/pictures" --name avatar >"$work/view.out" ||
+	fail "embody-view on the client's --avatar output exited $?"
+[ -s "$work/pictures/avatar.png" ] || fail "embody-view wrote no picture of the --avatar output"
+
+# 4. Configuration turns the block off.
 echo '{"shared_memory": false}' >"$work/off.json"
 EMBODY_CONFIG=$work/off.json "$client" --frames 90 >/dev/null 2>"$work/client.err" &
 client_pid=$!

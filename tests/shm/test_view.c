@@ -58,6 +58,24 @@ static void test_lines_without_joints_are_skipped(void **state)
 	assert_int_equal(parse("", &f, error), EBT_VIEW_LINE_SKIPPED);
 	assert_int_equal(parse("  \r\n", &f, error), EBT_VIEW_LINE_SKIPPED);
 	assert_int_equal(parse("{\"event\": \"calibration\", \"state\": \"complete\"}", &f, error), EBT_VIEW_LINE_SKIPPED);
+	/* the client's line for a frame it could not locate */
+	assert_int_equal(parse("{\"frame\": 3, \"avatar\": null, \"joints\": null}", &f, error), EBT_VIEW_LINE_SKIPPED);
+}
+
+/* embody-client --avatar keeps the avatar state in "avatar" */
+static void test_client_avatar_lines_are_read(void **state)
+{
+	(void)state;
+	ebt_view_frame f;
+	char error[200];
+	assert_int_equal(parse("{\"frame\": 12, \"time\": 1000000000, \"avatar\": {\"active\": true, \"calibration\": \"capturing\","
+		"\"skeleton_changed\": 1, \"height\": 1.8, \"arm_span\": 1.8}, \"joints\": [{\"flags\": 15, "
+		"\"position\": [0, 1.7, 0], \"orientation\": [0, 0, 0, 1], \"name\": \"head\"}]}", &f, error),
+		EBT_VIEW_LINE_FRAME);
+	assert_true(f.has_active && f.active);
+	assert_string_equal(f.calibration_state, "capturing");
+	assert_true(f.frame_number == 12 && f.time_seconds == 1.0);
+	assert_int_equal(f.joint_count, 1);
 }
 
 static void test_bad_lines_say_what_is_wrong(void **state)
@@ -254,6 +272,7 @@ int main(int argc, char **argv)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_line_values_and_defaults),
 		cmocka_unit_test(test_lines_without_joints_are_skipped),
+		cmocka_unit_test(test_client_avatar_lines_are_read),
 		cmocka_unit_test(test_bad_lines_say_what_is_wrong),
 		cmocka_unit_test(test_file_errors_name_the_line),
 		cmocka_unit_test(test_front_view_is_a_mirror_and_top_view_has_forward_up),

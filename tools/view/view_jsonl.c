@@ -38,7 +38,7 @@ static ebt_view_line parse_object(const cJSON *root, ebt_view_frame *out, char *
 	if (!cJSON_IsObject(root))
 		return fail(err, size, "is not a JSON object", -1);
 	const cJSON *joints = cJSON_GetObjectItemCaseSensitive(root, "joints");
-	if (joints == NULL)
+	if (joints == NULL || cJSON_IsNull(joints))
 		return EBT_VIEW_LINE_SKIPPED;
 	if (!cJSON_IsArray(joints))
 		return fail(err, size, "\"joints\" is not an array", -1);
@@ -87,10 +87,16 @@ static ebt_view_line parse_object(const cJSON *root, ebt_view_frame *out, char *
 		out->has_time = true;
 		out->time_seconds = time->valuedouble * 1e-9;
 	}
+	/* embody-dump puts these at the top; the client's --avatar in "avatar" */
+	const cJSON *avatar = cJSON_GetObjectItemCaseSensitive(root, "avatar");
 	const cJSON *state = cJSON_GetObjectItemCaseSensitive(root, "calibration_state");
+	if (!state && cJSON_IsObject(avatar))
+		state = cJSON_GetObjectItemCaseSensitive(avatar, "calibration");
 	if (cJSON_IsString(state))
 		snprintf(out->calibration_state, sizeof(out->calibration_state), "%s", state->valuestring);
 	const cJSON *active = cJSON_GetObjectItemCaseSensitive(root, "active");
+	if (!active && cJSON_IsObject(avatar))
+		active = cJSON_GetObjectItemCaseSensitive(avatar, "active");
 	if (cJSON_IsBool(active)) {
 		out->has_active = true;
 		out->active = cJSON_IsTrue(active);

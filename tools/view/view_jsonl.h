@@ -1,8 +1,10 @@
 /* Reads avatar frames from JSON lines: one object per line with a "joints"
  * array of {"name", "position": [x,y,z], "orientation": [x,y,z,w], "flags"}
  * (orientation and flags optional), and optionally "frame", "time" (XrTime
- * ns), "calibration_state", "active". Lines without "joints" are skipped;
- * anything else malformed is an error naming the line and the problem. */
+ * ns), "calibration_state" and "active" (embody-dump), or "avatar":
+ * {"calibration", "active"} (embody-client --avatar). Lines without
+ * "joints", or with "joints": null, are skipped; anything else malformed is
+ * an error naming the line and the problem. */
 #ifndef EBT_VIEW_JSONL_H
 #define EBT_VIEW_JSONL_H
 
