@@ -212,8 +212,10 @@ static void draw_panel(cairo_t *cr, ebt_view_kind kind, const ebt_view_frame *fr
 		cairo_text_extents(cr, j->name, &extents);
 		bool to_left = kind == EBT_VIEW_FRONT && strncmp(j->name, "left", 4) == 0;
 		double tx = to_left ? px[i] - 7 - extents.x_advance : px[i] + 7;
+		/* clavicles sit next to the neck: their labels go above it */
+		double ty = strstr(j->name, "clavicle") != NULL ? py[i] - 8 : py[i] + 3;
 		set_colour(cr, ink);
-		cairo_move_to(cr, tx, py[i] + 3);
+		cairo_move_to(cr, tx, ty);
 		cairo_show_text(cr, j->name);
 	}
 
