@@ -40,12 +40,12 @@ test('monado_feed', executable('test_monado_feed',
 monado_check_exe = executable('monado_check', 'monado/monado_check.c',
   dependencies: [cjson_dep, m_dep])
 replay_runtime_manifest = meson.project_build_root() / 'tools' / 'replay-runtime' / 'embody_replay_runtime.json'
+bundled_trace = meson.current_source_dir() / 'data' / 'cmu_01_01_short.trace.json'
 monado_suite_args = ['--feeder', monado_feed_exe, '--check', monado_check_exe,
   '--layer-manifests', meson.project_build_root() / 'manifest',
-  '--replay-runtime', replay_runtime_manifest]
+  '--replay-runtime', replay_runtime_manifest, '--trace', bundled_trace]
 monado_suite_depends = []
-foreach pair : [['--client', 'embody_client_exe'], ['--dump', 'embody_dump_exe'],
-                ['--bvh2trace', 'bvh2trace_exe']]
+foreach pair : [['--client', 'embody_client_exe'], ['--dump', 'embody_dump_exe']]
   if is_variable(pair[1])
     monado_suite_args += [pair[0], get_variable(pair[1])]
   endif
@@ -60,9 +60,9 @@ monado_lsan_env = {'LSAN_OPTIONS': 'suppressions=' + meson.current_source_dir() 
 test('monado', find_program('monado/monado_suite.sh'), args: monado_suite_args,
   depends: monado_suite_depends, env: monado_lsan_env,
   suite: 'monado', is_parallel: false, timeout: 300)
-if is_variable('embody_client_exe') and is_variable('embody_dump_exe') and is_variable('bvh2trace_exe')
+if is_variable('embody_client_exe') and is_variable('embody_dump_exe')
   test('monado_check', find_program('monado/test_monado_check.sh'),
-    args: [monado_check_exe, embody_client_exe, embody_dump_exe, bvh2trace_exe,
+    args: [monado_check_exe, embody_client_exe, embody_dump_exe, bundled_trace,
       replay_runtime_manifest, meson.project_build_root() / 'manifest'],
     depends: monado_suite_depends, env: monado_lsan_env, suite: 'monado-feed', timeout: 120)
 endif

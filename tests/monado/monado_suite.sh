@@ -8,8 +8,8 @@
 #   1. enters a private network namespace with loopback alone (unshare -n, or
 #      -r -n unprivileged), because Monado's remote hub listens on every
 #      interface and obeys whoever connects;
-#   2. converts CMU 01_01 (assimp-testmodels) with bvh2trace: a T-pose
-#      calibration with two A presses, then 3 s of walking;
+#   2. takes the bundled trace (tests/data/cmu_01_01_short.trace.json: a
+#      T-pose calibration with two A presses, then 3 s of CMU 01_01 walking);
 #   3. reference: plays that trace on embody's own replay runtime with the
 #      client and the layer, and reads the published avatar with embody-dump;
 #   4. remote driver: starts monado-service with the null compositor and the
@@ -63,14 +63,13 @@ if ip -o link show | grep -v ': lo:' | grep -q .; then
 	fail "the namespace has interfaces besides loopback; refusing to start the remote hub"
 fi
 
-feeder='' client='' dump='' bvh2trace='' check='' manifests='' replay=''
-bvh=/usr/share/assimp/models/BVH/01_01.bvh
+feeder='' client='' dump='' check='' manifests='' replay='' trace=''
 while [ $# -gt 0 ]; do
 	case "$1" in
 	--feeder) feeder=$2 ;;
 	--client) client=$2 ;;
 	--dump) dump=$2 ;;
-	--bvh2trace) bvh2trace=$2 ;;
+	--trace) trace=$2 ;;
 	--check) check=$2 ;;
 	--layer-manifests) manifests=$2 ;;
 	--replay-runtime) replay=$2 ;;
@@ -82,14 +81,14 @@ done
 # From here on the user asked for the Monado suite: a missing piece is a
 # failure with a message, not a skip.
 [ -f "$MONADO_RUNTIME_JSON" ] || fail "MONADO_RUNTIME_JSON=$MONADO_RUNTIME_JSON is not a file"
-for tool in "$feeder" "$client" "$dump" "$bvh2trace" "$check"; do
+for tool in "$feeder" "$client" "$dump" "$check"; do
 	if [ -z "$tool" ] || [ ! -x "$tool" ]; then
-		fail "a tool the suite needs is not built: '$tool' (monado-feed, embody-client, embody-dump, bvh2trace, monado_check)"
+		fail "a tool the suite needs is not built: '$tool' (monado-feed, embody-client, embody-dump, monado_check)"
 	fi
 done
 [ -d "$manifests" ] || fail "layer manifest directory missing (--layer-manifests '$manifests')"
 [ -f "$replay" ] || fail "replay runtime manifest missing (--replay-runtime '$replay')"
-[ -r "$bvh" ] || fail "$bvh is missing (Debian package assimp-testmodels)"
+[ -r "$trace" ] || fail "the bundled trace is missing (--trace '$trace')"
 "$client" --help 2>&1 | grep -q -- "$client_headless" ||
 	fail "embody-client has no $client_headless option: it cannot run headless on Monado" \
 	     "(xrBeginFrame fails there; issue 9)"
@@ -113,13 +112,9 @@ chmod 700 "$XDG_RUNTIME_DIR"
 layer_on() { export XR_ENABLE_API_LAYERS=XR_APILAYER_NOVENDOR_embody; }
 layer_off() { unset XR_ENABLE_API_LAYERS; }
 
-# 2. The trace.
-"$bvh2trace" "$bvh" -o "$work/walk.json" --duration 3 2>"$work/bvh2trace.err" ||
-	fail "bvh2trace: $(cat "$work/bvh2trace.err")"
-
 # 3. Reference on the replay runtime (real-time pacing, 90 Hz, 7 s).
 layer_on
-XR_RUNTIME_JSON="$replay" EMBODY_REPLAY_TRACE="$work/walk.json" EMBODY_LOG_FILE="$work/ref-layer.log" \
+XR_RUNTIME_JSON="$replay" EMBODY_REPLAY_TRACE="$trace" EMBODY_LOG_FILE="$work/ref-layer.log" \
 	"$client" --frames 630 >"$work/ref-client.jsonl" 2>"$work/ref-client.err" &
 ref_pid=$!
 pids="$pids $ref_pid"
@@ -173,7 +168,7 @@ client_pid=$!
 pids="$pids $client_pid"
 "$dump" --once --pid "$client_pid" --wait 30 >/dev/null 2>"$work/remote-dump.err" ||
 	fail "remote: no avatar published on Monado: $(cat "$work/remote-dump.err"; tail -3 "$work/remote-client.err")"
-"$feeder" "$work/walk.json" --port 4242 --wait 10 >"$work/feed.out" 2>"$work/feed.err" &
+"$feeder" "$trace" --port 4242 --wait 10 >"$work/feed.out" 2>"$work/feed.err" &
 pids="$pids $!"
 "$dump" --follow --pid "$client_pid" --interval 20 >"$work/remote-dump.jsonl" 2>>"$work/remote-dump.err" || true
 wait "$client_pid" || fail "remote: the client failed on Monado: $(tail -3 "$work/remote-client.err")"

@@ -3,22 +3,19 @@
 # the client + layer + embody-dump output of a run on embody's replay runtime.
 # Each check must pass on the real output and fail on a copy with one thing
 # wrong, so that the Monado suite cannot pass by checking nothing.
-# args: monado_check embody-client embody-dump bvh2trace replay-runtime-manifest layer-manifest-dir
+# args: monado_check embody-client embody-dump trace replay-runtime-manifest layer-manifest-dir
 set -eu
-check=$1 client=$2 dump=$3 bvh2trace=$4
+check=$1 client=$2 dump=$3 trace=$4
 export XR_RUNTIME_JSON="$5" XR_API_LAYER_PATH="$6"
-bvh=/usr/share/assimp/models/BVH/01_01.bvh
 fail() { echo "FAIL: $*" >&2; exit 1; }
-[ -r "$bvh" ] || { echo "SKIPPED: $bvh missing (assimp-testmodels)"; exit 77; }
+[ -r "$trace" ] || fail "no trace $trace"
 
 work=$(mktemp -d /tmp/embody-monado-check-XXXXXX)
 trap 'rm -rf "$work"' EXIT
 export XDG_STATE_HOME="$work/state" XDG_CONFIG_HOME="$work/config" EMBODY_LOG=warn
 unset EMBODY_CONFIG EMBODY_REPLAY_FAST EMBODY_REPLAY_LOOP
 mkdir -p "$XDG_STATE_HOME" "$XDG_CONFIG_HOME"
-"$bvh2trace" "$bvh" -o "$work/walk.json" --duration 1 2>"$work/bvh2trace.err" ||
-	fail "bvh2trace: $(cat "$work/bvh2trace.err")"
-export EMBODY_REPLAY_TRACE="$work/walk.json"
+export EMBODY_REPLAY_TRACE="$trace"
 
 # Without the layer, then with it, one trace frame per xrWaitFrame (so that
 # frame N is trace frame N in both, however slow a build is) ...
