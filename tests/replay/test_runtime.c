@@ -495,6 +495,9 @@ static void test_action_state_rules(void **state)
 	assert_int_equal(get_bool(s, ia.press, path_of(ia.a.instance, "/user/head"), &b),
 	                 XR_ERROR_PATH_UNSUPPORTED);
 	assert_int_equal(get_bool(s, ia.press, (XrPath)99999, &b), XR_ERROR_PATH_INVALID);
+	/* a sync filter must be a subaction path some action of the set declared */
+	assert_int_equal(sync_set(s, ia.set, path_of(ia.a.instance, "/user/head")),
+	                 XR_ERROR_PATH_UNSUPPORTED);
 	/* a subaction filter in the sync leaves the other hand inactive */
 	XR_OK(sync_set(s, ia.set, ia.left));
 	XR_OK(get_bool(s, ia.press, ia.right, &b));

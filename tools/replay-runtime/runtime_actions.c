@@ -517,7 +517,12 @@ static XrResult sync_actions(XrSession session, const XrActionsSyncInfo *info)
 		if (act->subactionPath != XR_NULL_PATH) {
 			if (ebr_path_string(&inst->paths, act->subactionPath) == NULL)
 				return XR_ERROR_PATH_INVALID;
-			if (!is_top_level_path(inst, act->subactionPath))
+			/* it must be a subaction path of some action in the set */
+			bool declared = false;
+			for (const ebr_action *a = set->actions; a != NULL && !declared; a = a->next)
+				declared = a->base.alive &&
+				           ebr_action_subaction_index(a, act->subactionPath) > 0;
+			if (!declared)
 				return XR_ERROR_PATH_UNSUPPORTED;
 		}
 	}
