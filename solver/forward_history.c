@@ -305,8 +305,10 @@ float eb_forward_history_step(eb_forward_history_state *state, const eb_forward_
 		/* A glance turns the head alone; reaching turns the hand line against
 		 * the head (the right hand forward turns it left); a body turn turns
 		 * both the same way by about as much. */
-		float head_turn = eb_forward_wrap(eb_forward_yaw_of(newest->head_dir) - head_yaw);
-		float hands_turn = eb_forward_wrap(eb_forward_yaw_of(newest->hands_dir) - hands_yaw);
+		float newest_head_yaw = eb_forward_yaw_of(newest->head_dir);
+		float newest_hands_yaw = eb_forward_yaw_of(newest->hands_dir);
+		float head_turn = eb_forward_wrap(newest_head_yaw - head_yaw);
+		float hands_turn = eb_forward_wrap(newest_hands_yaw - hands_yaw);
 		float ratio = head_turn * hands_turn > 0.0f
 		                  ? glm_min(fabsf(head_turn), fabsf(hands_turn)) /
 		                        glm_max(fabsf(head_turn), fabsf(hands_turn))
@@ -315,8 +317,6 @@ float eb_forward_history_step(eb_forward_history_state *state, const eb_forward_
 		                 glm_smoothstep(EB_HISTORY_TURN_LO, EB_HISTORY_TURN_HI, fabsf(hands_turn)) *
 		                 glm_smoothstep(EB_HISTORY_TURN_RATIO_LO, EB_HISTORY_TURN_RATIO_HI, ratio);
 		rate_turn = (1.0f - head_stable) * together;
-		float newest_hands_yaw = eb_forward_yaw_of(newest->hands_dir);
-		float newest_head_yaw = eb_forward_yaw_of(newest->head_dir);
 		turn_target = newest_hands_yaw + 0.5f * eb_forward_wrap(newest_head_yaw - newest_hands_yaw);
 	}
 
