@@ -126,7 +126,8 @@ test('replay_runtime', executable('test_replay_runtime', 'replay/test_runtime.c'
 test('replay_client', executable('test_replay_client', 'replay/test_client.c',
     replay_make_trace,
     dependencies: [embody_trace_dep, cjson_dep, cglm_dep, cmocka_dep]),
-  args: [embody_client_exe], env: replay_env, depends: replay_runtime,
+  args: [embody_client_exe, meson.current_source_dir() / 'data/cmu_01_01_short.trace.json'],
+  env: replay_env, depends: replay_runtime,
   suite: 'replay', timeout: 120)
 test('replay_runtime_direct', executable('test_replay_runtime_direct',
     'replay/test_runtime_direct.c', replay_make_trace,

@@ -23,9 +23,10 @@
 
 #define RATE 90.0
 #define FRAMES 120
-#define MAX_LINES 400
+#define MAX_LINES 2000
 
 static const char *client;
+static const char *bundled_path;
 static ebt_trace trace;
 static char trace_path[] = "/tmp/embody_test_client_XXXXXX";
 
@@ -317,6 +318,44 @@ static void test_real_time_mode_and_bad_arguments(void **state)
 	assert_int_equal(r.status, 2);
 }
 
+/* The bundled motion-capture trace (bvh2trace output) plays the same way:
+ * every frame's poses and buttons reach the application. */
+static void test_bundled_trace_reaches_the_client(void **state)
+{
+	(void)state;
+	ebt_trace bundled;
+	char err[EBT_ERR_SIZE];
+	if (!ebt_trace_read_file(bundled_path, &bundled, err, sizeof(err)))
+		fail_msg("%s", err);
+	setenv("EMBODY_REPLAY_TRACE", bundled_path, 1);
+	char args[64];
+	snprintf(args, sizeof(args), "--frames %zu", bundled.frame_count);
+	run r;
+	run_client(args, &r);
+	setenv("EMBODY_REPLAY_TRACE", trace_path, 1);
+	assert_int_equal(r.status, 0);
+	assert_int_equal((size_t)r.count, bundled.frame_count);
+	double t0 = get_number(r.lines[0], "time");
+	int presses = 0;
+	for (int n = 0; n < r.count; n++) {
+		const cJSON *l = r.lines[n];
+		/* the runtime plays trace time: find the frame this display time shows */
+		double t = bundled.frames[0].time + (get_number(l, "time") - t0) * 1e-9;
+		size_t k = ebt_trace_frame_at(&bundled, t + 1e-6);
+		const ebt_frame *f = &bundled.frames[k];
+		assert_true(fabs(f->time - t) < 1e-6);
+		assert_location(get(l, "spaces.view"), &f->head, n);
+		assert_location(get(l, "spaces.left_grip"), &f->hands[EB_SIDE_LEFT].grip, n);
+		assert_location(get(l, "spaces.right_aim"), &f->hands[EB_SIDE_RIGHT].aim, n);
+		bool a = f->hands[EB_SIDE_RIGHT].buttons.primary;
+		assert_int_equal(get_bool(l, "actions.primary.right.state"), a);
+		presses += a && get_bool(l, "actions.primary.right.changed");
+	}
+	assert_true(presses >= 1); /* the calibration segment presses A */
+	run_free(&r);
+	ebt_trace_fini(&bundled);
+}
+
 /* Khronos' core validation layer between the client and the runtime finds
  * nothing wrong with either, in every mode. */
 static void test_core_validation_finds_nothing(void **state)
@@ -357,11 +396,12 @@ static void test_core_validation_finds_nothing(void **state)
 
 int main(int argc, char **argv)
 {
-	if (argc != 2) {
-		fprintf(stderr, "usage: test_replay_client EMBODY_CLIENT\n");
+	if (argc != 3) {
+		fprintf(stderr, "usage: test_replay_client EMBODY_CLIENT BUNDLED_TRACE\n");
 		return 2;
 	}
 	client = argv[1];
+	bundled_path = argv[2];
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_touch_client_sees_the_trace_exactly),
 		cmocka_unit_test(test_local_space_moves_everything),
@@ -370,6 +410,7 @@ int main(int argc, char **argv)
 		cmocka_unit_test(test_no_suggest_no_sync_sync_zero),
 		cmocka_unit_test(test_real_time_mode_and_bad_arguments),
 		cmocka_unit_test(test_core_validation_finds_nothing),
+		cmocka_unit_test(test_bundled_trace_reaches_the_client),
 	};
 	return cmocka_run_group_tests(tests, setup, teardown);
 }
