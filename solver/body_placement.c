@@ -16,18 +16,25 @@ wrap_angle(float a)
 	return remainderf(a, 2.0f * GLM_PIf);
 }
 
-float
-eb_head_yaw(const versor head_orientation)
+/* Yaw from the head's axes (columns of its rotation matrix: m[1] up, m[2] back). */
+static float
+yaw_of_axes(mat3 m)
 {
-	vec3 fwd = {0.0f, 0.0f, -1.0f}, up = {0.0f, 1.0f, 0.0f};
-	glm_quat_rotatev((float *)head_orientation, fwd, fwd);
-	glm_quat_rotatev((float *)head_orientation, up, up);
 	/* Looking down, the top of the head points where the face did. */
-	float x = fwd[0] - fwd[1] * up[0];
-	float z = fwd[2] - fwd[1] * up[2];
+	float fwd_y = -m[2][1];
+	float x = -m[2][0] - fwd_y * m[1][0];
+	float z = -m[2][2] - fwd_y * m[1][2];
 	if (x * x + z * z < 1e-12f)
 		return 0.0f;
 	return atan2f(-x, -z);
+}
+
+float
+eb_head_yaw(const versor head_orientation)
+{
+	mat3 m;
+	glm_quat_mat3((float *)head_orientation, m);
+	return yaw_of_axes(m);
 }
 
 void
@@ -49,9 +56,10 @@ eb_body_place(const eb_skeleton *skeleton, const eb_pose *P_stage_head, float bo
 	const float *head = P_stage_head->position;
 
 	/* Neck: from the head joint down, halfway toward the head's own down axis. */
-	vec3 head_up, neck_up;
-	glm_quat_rotatev((float *)P_stage_head->orientation, up, head_up);
-	glm_vec3_add(head_up, up, neck_up);
+	mat3 head_axes;
+	glm_quat_mat3((float *)P_stage_head->orientation, head_axes);
+	vec3 neck_up;
+	glm_vec3_add(head_axes[1], up, neck_up);
 	if (glm_vec3_norm2(neck_up) < 1e-6f)
 		glm_vec3_copy(up, neck_up);
 	glm_vec3_normalize(neck_up);
@@ -59,7 +67,7 @@ eb_body_place(const eb_skeleton *skeleton, const eb_pose *P_stage_head, float bo
 	glm_vec3_scale(neck_up, -neck_length, neck->position);
 	glm_vec3_add(neck->position, (float *)head, neck->position);
 
-	float twist = body_yaw + EB_NECK_TWIST_SHARE * wrap_angle(eb_head_yaw(P_stage_head->orientation) - body_yaw);
+	float twist = body_yaw + EB_NECK_TWIST_SHARE * wrap_angle(yaw_of_axes(head_axes) - body_yaw);
 	versor swing, q_twist;
 	eb_quat_from_unit_vecs(up, neck_up, swing);
 	eb_quat_yaw(twist, q_twist);
