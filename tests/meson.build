@@ -196,6 +196,19 @@ test('layer_bench_smoke', layer_bench_exe,
   depends: [embody_layer, replay_runtime],
   env: {'LSAN_OPTIONS': 'suppressions=' + meson.current_source_dir() / 'layer' / 'lsan.supp'},
   suite: 'layer', is_parallel: false)
+# docs/extension.md's complete example, built, run on the bundled trace, and kept identical to the doc.
+test('layer_example', executable('layer_example_app', 'layer/example_app.c',
+    include_directories: layer_inc, dependencies: [openxr_loader_dep]),
+  env: {'XR_RUNTIME_JSON': meson.project_build_root() / 'tools' / 'replay-runtime' / 'embody_replay_runtime.json',
+    'EMBODY_REPLAY_TRACE': meson.current_source_dir() / 'data' / 'cmu_01_01_short.trace.json',
+    'EMBODY_REPLAY_FAST': '1', 'XR_API_LAYER_PATH': meson.project_build_root() / 'manifest',
+    'XR_ENABLE_API_LAYERS': 'XR_APILAYER_NOVENDOR_embody', 'XDG_STATE_HOME': meson.current_build_dir() / 'layer-example-state',
+    'LSAN_OPTIONS': 'suppressions=' + meson.current_source_dir() / 'layer' / 'lsan.supp'},
+  depends: [embody_layer, replay_runtime],
+  suite: 'layer', is_parallel: false)
+test('layer_example_matches_doc', executable('test_layer_example_doc', 'layer/test_example_doc.c'),
+  args: [meson.project_source_root() / 'docs' / 'extension.md', meson.current_source_dir() / 'layer' / 'example_app.c'],
+  suite: 'layer')
 if add_languages('cpp', required: false, native: false)
   test('layer_header_cpp', executable('test_layer_header_cpp', 'layer/header_cpp.cpp',
       include_directories: layer_inc, dependencies: [openxr_headers_dep]),

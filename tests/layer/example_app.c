@@ -1,0 +1,99 @@
+#include <stdio.h>
+#include <string.h>
+
+#include <openxr/openxr.h>
+#include <embody/XR_EMBODYX_avatar_pose.h>
+
+int main(void)
+{
+	const char *extensions[] = {XR_MND_HEADLESS_EXTENSION_NAME, XR_EMBODYX_AVATAR_POSE_EXTENSION_NAME};
+	XrInstanceCreateInfo create = {.type = XR_TYPE_INSTANCE_CREATE_INFO,
+	                               .enabledExtensionCount = 2, .enabledExtensionNames = extensions};
+	strcpy(create.applicationInfo.applicationName, "avatar example");
+	create.applicationInfo.apiVersion = XR_CURRENT_API_VERSION;
+	XrInstance instance;
+	if (XR_FAILED(xrCreateInstance(&create, &instance))) {
+		fprintf(stderr, "no XR_EMBODYX_avatar_pose: is the embody layer enabled?\n");
+		return 1;
+	}
+	PFN_xrCreateAvatarTrackerEMBODYX create_tracker;
+	PFN_xrLocateAvatarJointsEMBODYX locate_joints;
+	PFN_xrRequestAvatarCalibrationEMBODYX request_calibration;
+	xrGetInstanceProcAddr(instance, "xrCreateAvatarTrackerEMBODYX", (PFN_xrVoidFunction *)&create_tracker);
+	xrGetInstanceProcAddr(instance, "xrLocateAvatarJointsEMBODYX", (PFN_xrVoidFunction *)&locate_joints);
+	xrGetInstanceProcAddr(instance, "xrRequestAvatarCalibrationEMBODYX",
+	                      (PFN_xrVoidFunction *)&request_calibration);
+
+	XrSystemGetInfo system_info = {.type = XR_TYPE_SYSTEM_GET_INFO,
+	                               .formFactor = XR_FORM_FACTOR_HEAD_MOUNTED_DISPLAY};
+	XrSystemId system;
+	xrGetSystem(instance, &system_info, &system);
+	XrSessionCreateInfo session_info = {.type = XR_TYPE_SESSION_CREATE_INFO, .systemId = system};
+	XrSession session;
+	xrCreateSession(instance, &session_info, &session);
+	XrReferenceSpaceCreateInfo space_info = {.type = XR_TYPE_REFERENCE_SPACE_CREATE_INFO,
+	                                         .referenceSpaceType = XR_REFERENCE_SPACE_TYPE_STAGE,
+	                                         .poseInReferenceSpace = {.orientation = {0, 0, 0, 1}}};
+	XrSpace stage;
+	xrCreateReferenceSpace(session, &space_info, &stage);
+
+	XrAvatarTrackerCreateInfoEMBODYX tracker_info = {.type = XR_TYPE_AVATAR_TRACKER_CREATE_INFO_EMBODYX};
+	XrAvatarTrackerEMBODYX tracker;
+	create_tracker(session, &tracker_info, &tracker);
+	/* Ask for a T-pose calibration right away (the user can also press A). */
+	XrAvatarCalibrationRequestEMBODYX start = {.type = XR_TYPE_AVATAR_CALIBRATION_REQUEST_EMBODYX,
+	                                           .command = XR_AVATAR_CALIBRATION_COMMAND_START_EMBODYX};
+	request_calibration(tracker, &start);
+
+	int running = 0;
+	uint32_t skeleton_seen = 0;
+	for (int frame = 0; frame < 900;) {
+		XrEventDataBuffer event = {.type = XR_TYPE_EVENT_DATA_BUFFER};
+		while (xrPollEvent(instance, &event) == XR_SUCCESS) {
+			if (event.type == XR_TYPE_EVENT_DATA_SESSION_STATE_CHANGED) {
+				XrSessionState state = ((XrEventDataSessionStateChanged *)&event)->state;
+				if (state == XR_SESSION_STATE_READY) {
+					XrSessionBeginInfo begin = {.type = XR_TYPE_SESSION_BEGIN_INFO,
+					                            .primaryViewConfigurationType =
+					                                XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO};
+					running = XR_SUCCEEDED(xrBeginSession(session, &begin));
+				}
+			} else if (event.type == XR_TYPE_EVENT_DATA_AVATAR_CALIBRATION_CHANGED_EMBODYX) {
+				const XrEventDataAvatarCalibrationChangedEMBODYX *c = (const void *)&event;
+				printf("calibration %d -> %d (reason %d): height %.2f m, arm span %.2f m\n",
+				       c->previousState, c->state, c->reason, c->height, c->armSpan);
+			}
+			event = (XrEventDataBuffer){.type = XR_TYPE_EVENT_DATA_BUFFER};
+		}
+		if (!running)
+			continue;
+		XrFrameState frame_state = {.type = XR_TYPE_FRAME_STATE};
+		xrWaitFrame(session, NULL, &frame_state);
+		xrBeginFrame(session, NULL);
+
+		XrAvatarJointLocationEMBODYX joints[XR_AVATAR_JOINT_COUNT_EMBODYX];
+		XrAvatarJointsLocateInfoEMBODYX locate = {.type = XR_TYPE_AVATAR_JOINTS_LOCATE_INFO_EMBODYX,
+		                                          .baseSpace = stage,
+		                                          .time = frame_state.predictedDisplayTime};
+		XrAvatarJointLocationsEMBODYX locations = {.type = XR_TYPE_AVATAR_JOINT_LOCATIONS_EMBODYX,
+		                                           .jointCount = XR_AVATAR_JOINT_COUNT_EMBODYX,
+		                                           .jointLocations = joints};
+		if (XR_SUCCEEDED(locate_joints(tracker, &locate, &locations)) && locations.isActive) {
+			const XrVector3f *l = &joints[XR_AVATAR_JOINT_LEFT_HAND_EMBODYX].pose.position;
+			const XrVector3f *r = &joints[XR_AVATAR_JOINT_RIGHT_HAND_EMBODYX].pose.position;
+			if (frame % 90 == 0)
+				printf("wrists (%.2f %.2f %.2f) (%.2f %.2f %.2f)\n", l->x, l->y, l->z, r->x, r->y, r->z);
+			if (locations.skeletonChangedCount != skeleton_seen) {
+				skeleton_seen = locations.skeletonChangedCount;
+				printf("new skeleton (%u): fetch xrGetAvatarSkeletonEMBODYX and retarget\n", skeleton_seen);
+			}
+		}
+		XrFrameEndInfo end = {.type = XR_TYPE_FRAME_END_INFO,
+		                      .displayTime = frame_state.predictedDisplayTime,
+		                      .environmentBlendMode = XR_ENVIRONMENT_BLEND_MODE_OPAQUE};
+		xrEndFrame(session, &end);
+		frame++;
+	}
+	xrDestroyInstance(instance); /* destroys the session, spaces and tracker */
+	return 0;
+}
