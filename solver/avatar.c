@@ -89,6 +89,12 @@ reset_motion(eb_avatar *a)
 	publish_rest(a);
 }
 
+static bool
+plausible(float metres)
+{
+	return isfinite(metres) && metres >= EB_BODY_PLAUSIBLE_MIN && metres <= EB_BODY_PLAUSIBLE_MAX;
+}
+
 eb_avatar *
 eb_avatar_create(const eb_config *config, const eb_body *body)
 {
@@ -104,7 +110,7 @@ eb_avatar_create(const eb_config *config, const eb_body *body)
 	a->requested_body = (eb_body){.height = p.height, .arm_span = p.arm_span};
 	apply_body(a);
 	a->skeleton_changed = 0;
-	bool calibrated = body != NULL && (body->height > 0.0f || body->arm_span > 0.0f);
+	bool calibrated = body != NULL && (plausible(body->height) || plausible(body->arm_span));
 	eb_calibration_init(&a->calibration, &a->config.calibration, &a->body, calibrated);
 	reset_motion(a);
 	return a;

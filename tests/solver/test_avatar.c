@@ -776,6 +776,7 @@ test_body_override_wins_and_counts_skeleton_changes(void **state)
 	eb_config c;
 	eb_avatar *a = make_avatar(EB_ARM_SOLVER_TWO_BONE, EB_FORWARD_HISTORY, &c);
 	assert_int_equal(eb_avatar_skeleton_changed_count(a), 0);
+	assert_int_equal(eb_avatar_calibration_state(a), EB_CALIBRATION_IDLE_UNCALIBRATED);
 	eb_body b = {.height = 1.62f, .arm_span = 1.60f};
 	eb_avatar_set_body(a, &b);
 	assert_int_equal(eb_avatar_skeleton_changed_count(a), 1);
@@ -822,6 +823,19 @@ test_body_override_wins_and_counts_skeleton_changes(void **state)
 	tu_standing(&in, &c, 0.0f, HEAD_HEIGHT);
 	eb_avatar_step(a, &in, 0.011f);
 	assert_true(tu_finite_joints(eb_avatar_joints(a)));
+	eb_avatar_destroy(a);
+
+	/* A profile body makes the avatar start calibrated; a nonsense one does not. */
+	eb_body profile = {.height = 1.68f, .arm_span = 0.0f};
+	a = eb_avatar_create(NULL, &profile);
+	assert_int_equal(eb_avatar_calibration_state(a), EB_CALIBRATION_IDLE_CALIBRATED);
+	assert_float_equal(eb_avatar_body(a).height, 1.68f, 1e-6);
+	assert_float_equal(eb_avatar_body(a).arm_span, 1.68f, 1e-6);
+	eb_avatar_destroy(a);
+	eb_body nonsense = {.height = 12.0f, .arm_span = -1.0f};
+	a = eb_avatar_create(NULL, &nonsense);
+	assert_int_equal(eb_avatar_calibration_state(a), EB_CALIBRATION_IDLE_UNCALIBRATED);
+	assert_float_equal(eb_avatar_body(a).height, eb_body_default().height, 1e-6);
 	eb_avatar_destroy(a);
 }
 
