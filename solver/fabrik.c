@@ -18,6 +18,11 @@
  * (the wrist then moves by at most lower_length times this). */
 #define EB_FABRIK_STRAIGHT 1e-4f
 
+/* An elbow closer than this share of the upper arm to the shoulder-goal line
+ * is moved this share toward the pole before the passes. */
+#define EB_FABRIK_ON_LINE 1e-3f
+#define EB_FABRIK_NUDGE 0.1f
+
 static void place_at_distance(vec3 from, vec3 toward, float length, vec3 hint, vec3 out)
 {
 	vec3 dir;
@@ -61,26 +66,26 @@ static void swivel_point(vec3 origin, vec3 axis, vec3 pole, vec3 point)
 static void forward_pass(const eb_arm_goal *goal, const eb_joint_limits *limits, vec3 hinge_hint,
                          vec3 elbow, vec3 wrist, eb_arm_chain *out_chain)
 {
-	vec3 bone, fore, bend, n, pole_hinge, hinge;
-	float flex;
+	vec3 bone, fore, bend, n, hinge;
+	float flex, sine;
 
 	glm_vec3_sub(elbow, (float *)goal->shoulder, bone);
 	glm_vec3_normalize(bone);
 	glm_vec3_sub(wrist, elbow, fore);
 	glm_vec3_normalize(fore);
-	flex = glm_vec3_angle(bone, fore);
-
-	/* the pole's hinge for an arm along this bone */
-	eb_arm_pole_direction(goal, bone, hinge_hint, n);
-	glm_vec3_cross(n, bone, pole_hinge);
-	glm_vec3_normalize(pole_hinge);
-
 	glm_vec3_cross(bone, fore, bend);
-	if (flex > EB_FABRIK_STRAIGHT && glm_vec3_norm2(bend) > 1e-16f)
-		glm_vec3_copy(bend, hinge);
-	else
-		glm_vec3_copy(pole_hinge, hinge);
-	glm_vec3_normalize(hinge);
+	/* atan2, not acos: acos of a dot product near 1 turns a straight arm
+	 * into a bend of ~0.02 deg about a random axis */
+	sine = glm_vec3_norm(bend);
+	flex = atan2f(sine, glm_vec3_dot(bone, fore));
+	if (sine > EB_FABRIK_STRAIGHT) {
+		glm_vec3_scale(bend, 1.0f / sine, hinge);
+	} else {
+		/* the pole's hinge for an arm along this bone */
+		eb_arm_pole_direction(goal, bone, hinge_hint, n);
+		glm_vec3_cross(n, bone, hinge);
+		glm_vec3_normalize(hinge);
+	}
 
 	eb_arm_chain_from_axes(goal->side, bone, hinge, eb_limit_elbow(limits, flex), out_chain);
 	eb_limit_shoulder(limits, goal->side, (float *)goal->torso, out_chain->upper);
@@ -92,7 +97,8 @@ int eb_fabrik_solve(const eb_arm_goal *goal, const eb_arm_params *params, const 
 	const eb_joint_limits *limits = eb_joint_limits_default();
 	float l1 = goal->upper_length, l2 = goal->lower_length;
 	eb_arm_chain chain;
-	vec3 elbow, wrist, hint, axis, back;
+	float tolerance2 = params->tolerance * params->tolerance;
+	vec3 elbow, wrist, hint, axis, back, to_goal, off_line, n;
 	int iterations = 0;
 
 	if (warm)
@@ -113,9 +119,11 @@ int eb_fabrik_solve(const eb_arm_goal *goal, const eb_arm_params *params, const 
 		return 1;
 	}
 
+	glm_vec3_sub((float *)goal->wrist, (float *)goal->shoulder, to_goal);
+	glm_vec3_normalize(to_goal);
+	eb_arm_chain_positions(goal, &chain, elbow, wrist);
 	while (iterations < params->max_iterations) {
-		eb_arm_chain_positions(goal, &chain, elbow, wrist);
-		if (glm_vec3_distance(wrist, (float *)goal->wrist) <= params->tolerance && iterations > 0)
+		if (glm_vec3_distance2(wrist, (float *)goal->wrist) <= tolerance2 && iterations > 0)
 			break;
 		iterations++;
 		eb_arm_chain_hinge(goal->side, &chain, hint);
@@ -123,6 +131,14 @@ int eb_fabrik_solve(const eb_arm_goal *goal, const eb_arm_params *params, const 
 		if (glm_vec3_norm2(axis) > 1e-12f) {
 			glm_vec3_normalize(axis);
 			swivel_point((float *)goal->shoulder, axis, (float *)goal->pole, elbow);
+		}
+		/* an elbow on the shoulder-goal line stays there under both passes
+		 * (the collinear case): start it bending toward the pole */
+		glm_vec3_sub(elbow, (float *)goal->shoulder, off_line);
+		glm_vec3_muladds(to_goal, -glm_vec3_dot(off_line, to_goal), off_line);
+		if (glm_vec3_norm2(off_line) < EB_FABRIK_ON_LINE * EB_FABRIK_ON_LINE * l1 * l1) {
+			eb_arm_pole_direction(goal, to_goal, hint, n);
+			glm_vec3_muladds(n, EB_FABRIK_NUDGE * l1, elbow);
 		}
 		/* backward: from the goal to the shoulder */
 		glm_vec3_sub(elbow, (float *)goal->wrist, back);
@@ -134,6 +150,7 @@ int eb_fabrik_solve(const eb_arm_goal *goal, const eb_arm_params *params, const 
 		place_at_distance((float *)goal->shoulder, elbow, l1, axis, elbow);
 		glm_vec3_copy((float *)goal->wrist, wrist);
 		forward_pass(goal, limits, hint, elbow, wrist, &chain);
+		eb_arm_chain_positions(goal, &chain, elbow, wrist);
 	}
 	/* the passes settle the wrist before the elbow's plane: finish the swivel */
 	eb_arm_chain_swivel_to_pole(goal, &chain);
