@@ -694,7 +694,7 @@ static void misuse_gets_the_specified_errors(void **state)
 
 /* ---- 5. stacked with Khronos core validation, above and below */
 
-static int validation_messages(const char *layers)
+static int validation_messages(const char *layers, bool misbehave)
 {
 	char path[800], layer_path[1200];
 	snprintf(path, sizeof(path), "%s/validation.txt", work_dir);
@@ -716,6 +716,12 @@ static int validation_messages(const char *layers)
 		active += locations.isActive;
 	}
 	assert_true(active > 150);
+	if (misbehave) {
+		/* a wrong structure type that validation must report */
+		XrSystemGetInfo wrong = {.type = XR_TYPE_SPACE_LOCATION, .formFactor = XR_FORM_FACTOR_HEAD_MOUNTED_DISPLAY};
+		XrSystemId system;
+		xrGetSystem(app.instance, &wrong, &system);
+	}
 	stack_app_close(&app);
 	unsetenv("XR_CORE_VALIDATION_FILE_NAME");
 	unsetenv("XR_CORE_VALIDATION_EXPORT_TYPE");
@@ -736,16 +742,23 @@ static int validation_messages(const char *layers)
 	return messages;
 }
 
+/* The check below is only worth something if a real mistake does show up. */
+static void validation_reports_a_mistake(void **state)
+{
+	(void)state;
+	assert_true(validation_messages(VALIDATION ":" LAYER, true) > 0);
+}
+
 static void validation_above_finds_nothing(void **state)
 {
 	(void)state;
-	assert_int_equal(validation_messages(VALIDATION ":" LAYER), 0);
+	assert_int_equal(validation_messages(VALIDATION ":" LAYER, false), 0);
 }
 
 static void validation_below_finds_nothing(void **state)
 {
 	(void)state;
-	assert_int_equal(validation_messages(LAYER ":" VALIDATION), 0);
+	assert_int_equal(validation_messages(LAYER ":" VALIDATION, false), 0);
 }
 
 static int close_leftovers(void **state)
@@ -777,6 +790,7 @@ int main(int argc, char **argv)
 		cmocka_unit_test_teardown(transparent_when_app_never_suggests, close_leftovers),
 		cmocka_unit_test_teardown(transparent_when_app_never_syncs, close_leftovers),
 		cmocka_unit_test_teardown(transparent_when_app_syncs_zero_sets, close_leftovers),
+		cmocka_unit_test_teardown(validation_reports_a_mistake, close_leftovers),
 		cmocka_unit_test_teardown(validation_above_finds_nothing, close_leftovers),
 		cmocka_unit_test_teardown(validation_below_finds_nothing, close_leftovers),
 	};
