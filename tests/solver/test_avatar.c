@@ -167,38 +167,45 @@ static void
 test_wrist_on_target_through_the_scripted_motion(void **state)
 {
 	(void)state;
-	eb_config c;
-	eb_avatar *a = make_avatar(EB_ARM_SOLVER_TWO_BONE, EB_FORWARD_HISTORY, &c);
-	int checked = 0;
-	float worst = 0.0f;
-	for (int f = 0; f < 90 * 30; f++) {
-		eb_input in;
-		ebt_scripted_motion(f / 90.0, NULL, &c, &in);
-		eb_avatar_step(a, &in, 1.0f / 90.0f);
-		const eb_joint_state *j = eb_avatar_joints(a);
-		for (int side = 0; side < EB_SIDE_COUNT; side++) {
-			eb_joint sj = side == EB_SIDE_LEFT ? EB_JOINT_LEFT_UPPER_ARM : EB_JOINT_RIGHT_UPPER_ARM;
-			eb_joint wj = side == EB_SIDE_LEFT ? EB_JOINT_LEFT_HAND : EB_JOINT_RIGHT_HAND;
-			vec3 target, rel;
-			wrist_of(&c, &in, (eb_side)side, target);
-			/* Targets behind the torso (while it lags a fast turn) are the joint limits' business. */
-			float yaw = eb_avatar_body_yaw(a);
-			vec3 fwd = {-sinf(yaw), 0.0f, -cosf(yaw)};
-			glm_vec3_sub(target, (float *)j[sj].pose.position, rel);
-			if (glm_vec3_dot(rel, fwd) < 0.0f)
-				continue;
-			if (tu_distance(target, j[sj].pose.position) < 0.999f * arm_length(a, (eb_side)side)) {
-				float e = tu_distance(target, j[wj].pose.position);
-				if (e > worst)
-					worst = e;
-				checked++;
+	/* The default body, a short one with long arms, a tall one with short arms:
+	 * the motion is scaled to each user, the avatar fitted to each. */
+	const eb_body bodies[3] = {{0.0f, 0.0f}, {1.52f, 1.58f}, {1.96f, 1.90f}};
+	for (int b = 0; b < 3; b++) {
+		eb_config c;
+		eb_config_init_default(&c);
+		eb_avatar *a = eb_avatar_create(&c, &bodies[b]);
+		int checked = 0;
+		float worst = 0.0f;
+		for (int f = 0; f < 90 * 30; f++) {
+			eb_input in;
+			ebt_scripted_motion(f / 90.0, &bodies[b], &c, &in);
+			eb_avatar_step(a, &in, 1.0f / 90.0f);
+			const eb_joint_state *j = eb_avatar_joints(a);
+			for (int side = 0; side < EB_SIDE_COUNT; side++) {
+				eb_joint sj = side == EB_SIDE_LEFT ? EB_JOINT_LEFT_UPPER_ARM : EB_JOINT_RIGHT_UPPER_ARM;
+				eb_joint wj = side == EB_SIDE_LEFT ? EB_JOINT_LEFT_HAND : EB_JOINT_RIGHT_HAND;
+				vec3 target, rel;
+				wrist_of(&c, &in, (eb_side)side, target);
+				/* Targets behind the torso (while it lags a fast turn) are the joint limits' business. */
+				float yaw = eb_avatar_body_yaw(a);
+				vec3 fwd = {-sinf(yaw), 0.0f, -cosf(yaw)};
+				glm_vec3_sub(target, (float *)j[sj].pose.position, rel);
+				if (glm_vec3_dot(rel, fwd) < 0.0f)
+					continue;
+				if (tu_distance(target, j[sj].pose.position) < 0.999f * arm_length(a, (eb_side)side)) {
+					float e = tu_distance(target, j[wj].pose.position);
+					if (e > worst)
+						worst = e;
+					checked++;
+				}
 			}
 		}
+		printf("# body %.2f/%.2f m: %d reachable frames, worst wrist error %.2e m\n",
+		       eb_avatar_body(a).height, eb_avatar_body(a).arm_span, checked, worst);
+		assert_true(checked > 2000);
+		assert_true(worst < 0.001f);
+		eb_avatar_destroy(a);
 	}
-	printf("# %d reachable frames, worst wrist error %.2e m\n", checked, worst);
-	assert_true(checked > 2000);
-	assert_true(worst < 0.001f);
-	eb_avatar_destroy(a);
 }
 
 static void
