@@ -1,7 +1,7 @@
 /* Standalone driver for the libFuzzer-style BVH target, for gcc and meson
  * test: replays every file of the corpus folders given, then N inputs mutated
- * from them with BVH-shaped edits (keywords and numbers spliced in, bytes
- * flipped, cut, duplicated). `fuzz_bvh [-n N] [-s SEED] DIR...`; the same seed
+ * from them with BVH-shaped edits (numbers swapped for edge values, keywords
+ * spliced in, bytes flipped, cut, duplicated). `fuzz_bvh [-n N] [-s SEED] DIR...`; the same seed
  * gives the same inputs. */
 #include <dirent.h>
 #include <stdint.h>
@@ -75,12 +75,44 @@ static void load_dir(const char *path)
 	closedir(dir);
 }
 
+static const char *const numbers[] = {
+	"0", "-0", "1", "-1", "2", "3", "6", "7", "90", "-180", "360", "1e38", "1e39", "-1e400",
+	"nan", "inf", "0.0083333", "1e-9", "10", "11", "99999999", "2147483648", "0x10", "1.", ".5",
+};
+
+/* Replaces the number at or after `at` with another one, keeping the layout. */
+static size_t replace_number(uint8_t *buf, size_t size, size_t at)
+{
+	while (at < size && !(buf[at] >= '0' && buf[at] <= '9'))
+		at++;
+	if (at >= size)
+		return size;
+	while (at > 0 && (buf[at - 1] == '-' || buf[at - 1] == '.' || (buf[at - 1] >= '0' && buf[at - 1] <= '9')))
+		at--;
+	size_t end = at;
+	while (end < size && (buf[end] == '-' || buf[end] == '.' || buf[end] == 'e' ||
+	                      (buf[end] >= '0' && buf[end] <= '9')))
+		end++;
+	const char *t = numbers[next() % (sizeof(numbers) / sizeof(numbers[0]))];
+	size_t n = strlen(t);
+	if (size - (end - at) + n > FUZZ_MAX_INPUT)
+		return size;
+	memmove(buf + at + n, buf + end, size - end);
+	memcpy(buf + at, t, n);
+	return size - (end - at) + n;
+}
+
 static size_t mutate(uint8_t *buf, size_t size)
 {
-	int edits = 1 + (int)(next() % 4);
+	int edits = 1 + (int)(next() % 3);
 	for (int e = 0; e < edits; e++) {
 		size_t at = size ? (size_t)(next() % size) : 0;
-		switch (next() % 5) {
+		uint64_t op = next() % 20;
+		if (op < 8) { /* most edits keep the structure: a number becomes another */
+			size = replace_number(buf, size, at);
+			continue;
+		}
+		switch (op % 5) {
 		case 0: { /* splice a token in */
 			const char *t = tokens[next() % (sizeof(tokens) / sizeof(tokens[0]))];
 			size_t n = strlen(t) ? strlen(t) : 1;
