@@ -1,11 +1,14 @@
 /* embody-eval: how close the avatar comes to motion-capture ground truth.
  *   embody-eval [--solver NAME] [--estimator NAME] [--oracle] [--rate HZ]
- *               [--json FILE] [--plots DIR] FILE.bvh...
+ *               [--map JOINTS.json] [--json FILE] [--plots DIR] FILE.bvh...
+ * Every clip goes through bvh2trace's conversion (tools/bvh/bvh_to_trace.h);
+ * --map names the joints as bvh2trace --map does (for every clip).
  * Without --solver every arm solver with every estimator runs, and the two
  * reference baselines (baseline_two_bone with the history estimator,
  * baseline_ccd with slerp, as in the reference's two avatars). Prints
  * Markdown tables on stdout; docs/accuracy.md is made from them. */
 #include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -23,7 +26,7 @@ static void usage(FILE *out)
 {
 	fputs("usage: embody-eval [--solver two_bone|ccd|fabrik|baseline_two_bone|baseline_ccd]\n"
 	      "                   [--estimator history|slerp] [--oracle] [--rate HZ]\n"
-	      "                   [--json FILE] [--plots DIR] FILE.bvh...\n",
+	      "                   [--map JOINTS.json] [--json FILE] [--plots DIR] FILE.bvh...\n",
 	      out);
 }
 
@@ -32,7 +35,7 @@ typedef struct options {
 	ebt_eval_arm_method arms;
 	eb_config config; /* arm_solver / forward as chosen */
 	double rate;
-	const char *json, *plots;
+	const char *json, *plots, *map;
 	const char **files;
 	int file_count;
 } options;
@@ -79,13 +82,15 @@ static int parse(int argc, char **argv, options *o)
 			continue;
 		}
 		bool takes_value = strcmp(a, "--json") == 0 || strcmp(a, "--plots") == 0 ||
-		                   strcmp(a, "--rate") == 0;
+		                   strcmp(a, "--rate") == 0 || strcmp(a, "--map") == 0;
 		if (takes_value && i + 1 >= argc) {
 			fprintf(stderr, "embody-eval: %s needs a value\n", a);
 			return -1;
 		}
 		if (strcmp(a, "--json") == 0) {
 			o->json = argv[++i];
+		} else if (strcmp(a, "--map") == 0) {
+			o->map = argv[++i];
 		} else if (strcmp(a, "--plots") == 0) {
 			o->plots = argv[++i];
 		} else if (strcmp(a, "--rate") == 0) {
@@ -156,7 +161,7 @@ static const char *setup_label(const ebt_eval_setup *s, char *buf, size_t size)
 static void print_lag(const char *fmt, bool has, double v)
 {
 	if (has)
-		printf(fmt, v);
+		printf(fmt, fabs(v) < 0.5 ? 0.0 : v); /* no "-0" */
 	else
 		printf(" – |");
 }
@@ -208,20 +213,21 @@ static void print_clips(const ebt_eval_run_set *runs, int count, const ebt_eval_
 
 static void print_calibration(const ebt_eval_run_set *run, const ebt_eval_clip *clips, int clip_count)
 {
-	printf("| clip | motion frames | converter's height / span (m) | body in force (m) | calibration |\n");
-	printf("|---|---|---|---|---|\n");
+	printf("| clip | motion frames | converter's height / span (m) | body in force (m) "
+	       "| upper / lower arm, true (m) | fitted (m) | calibration |\n");
+	printf("|---|---|---|---|---|---|---|\n");
 	for (int c = 0; c < clip_count; c++) {
 		const ebt_eval_result *r = &run->results[c];
 		char status[64];
-		if (run->setup.oracle)
-			snprintf(status, sizeof(status), "oracle (true arm lengths)");
-		else if (r->calibrated)
-			snprintf(status, sizeof(status), "completed");
+		if (r->calibrated)
+			snprintf(status, sizeof(status), "completed%s", run->setup.oracle ? ", then the true arm lengths" : "");
 		else
 			snprintf(status, sizeof(status), "NOT completed (reason %d): default body",
 			         (int)r->calibration_reason);
-		printf("| %s | %zu | %.3f / %.3f | %.3f / %.3f | %s |\n", clips[c].name, r->frames,
-		       clips[c].body.height, clips[c].body.arm_span, r->body.height, r->body.arm_span, status);
+		printf("| %s | %zu | %.3f / %.3f | %.3f / %.3f | %.3f / %.3f | %.3f / %.3f | %s |\n",
+		       clips[c].name, r->frames, clips[c].body.height, clips[c].body.arm_span, r->body.height,
+		       r->body.arm_span, clips[c].arms.upper_arm, clips[c].arms.lower_arm, r->upper_arm,
+		       r->lower_arm, status);
 	}
 }
 
@@ -278,7 +284,7 @@ int main(int argc, char **argv)
 	int status = clips != NULL && runs != NULL ? 0 : 1;
 	int loaded = 0;
 	for (; status == 0 && loaded < o.file_count; loaded++) {
-		if (!ebt_eval_clip_load(o.files[loaded], o.rate, &clips[loaded], err, sizeof(err))) {
+		if (!ebt_eval_clip_load(o.files[loaded], o.map, o.rate, &clips[loaded], err, sizeof(err))) {
 			fprintf(stderr, "embody-eval: %s\n", err);
 			status = 1;
 			break;
@@ -302,7 +308,7 @@ int main(int argc, char **argv)
 	if (status == 0) {
 		int best = best_run(runs, run_count);
 		printf("Clips (%.0f Hz; %s):\n\n", o.rate,
-		       o.oracle ? "oracle: the converter's body and the true arm lengths"
+		       o.oracle ? "oracle: calibrated, then the true upper and lower arm lengths"
 		                : "the avatar calibrates from the converter's T-pose");
 		print_calibration(&runs[best], clips, o.file_count);
 		printf("\nAll clips together:\n\n");

@@ -3,7 +3,6 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "bvh_naming.h"
 #include "bvh_to_trace.h"
 
 #define ALL_JOINTS ((1u << EB_JOINT_COUNT) - 1u)
@@ -45,13 +44,15 @@ bool ebt_eval_clip_from_trace(ebt_trace *trace, const char *name, size_t first_m
 	return true;
 }
 
-bool ebt_eval_clip_from_bvh(const bvh_file *file, const char *name, double rate,
-                            ebt_eval_clip *out_clip, char *err, size_t err_size)
+bool ebt_eval_clip_from_bvh(const bvh_file *file, const bvh_mapping *given, const char *name,
+                            double rate, ebt_eval_clip *out_clip, char *err, size_t err_size)
 {
 	memset(out_clip, 0, sizeof(*out_clip));
 	char why[BVH_ERR_SIZE + 64];
 	bvh_mapping mapping;
-	if (!bvh_naming_detect(file, &mapping, why, sizeof(why))) {
+	if (given != NULL) {
+		mapping = *given;
+	} else if (!bvh_naming_detect(file, &mapping, why, sizeof(why))) {
 		snprintf(err, err_size, "%s: cannot map the skeleton: %s", name, why);
 		return false;
 	}
@@ -77,19 +78,27 @@ bool ebt_eval_clip_from_bvh(const bvh_file *file, const char *name, double rate,
 	return true;
 }
 
-bool ebt_eval_clip_load(const char *path, double rate, ebt_eval_clip *out_clip, char *err,
-                        size_t err_size)
+bool ebt_eval_clip_load(const char *path, const char *map_path, double rate, ebt_eval_clip *out_clip,
+                        char *err, size_t err_size)
 {
 	memset(out_clip, 0, sizeof(*out_clip));
-	char why[BVH_ERR_SIZE + 64], name[64];
+	char why[BVH_ERR_SIZE + 512];
 	bvh_file file;
 	if (!bvh_load(path, &file, why, sizeof(why))) {
 		snprintf(err, err_size, "%s", why);
 		return false;
 	}
-	clip_name(path, name);
-	bool ok = ebt_eval_clip_from_bvh(&file, name, rate, out_clip, err, err_size);
+	bvh_mapping mapping;
+	if (map_path != NULL && !bvh_naming_load_map(&file, map_path, &mapping, why, sizeof(why))) {
+		snprintf(err, err_size, "%s: cannot map the skeleton: %s", path, why);
+		bvh_file_fini(&file);
+		return false;
+	}
+	bool ok = ebt_eval_clip_from_bvh(&file, map_path != NULL ? &mapping : NULL, path, rate, out_clip,
+	                                 err, err_size);
 	bvh_file_fini(&file);
+	if (ok)
+		clip_name(path, out_clip->name);
 	return ok;
 }
 

@@ -7,6 +7,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "bvh_naming.h"
 #include "bvh_parse.h"
 #include "eval_oracle.h"
 #include "trace.h"
@@ -17,15 +18,18 @@ typedef struct ebt_eval_clip {
 	size_t first_motion;      /* first frame scored (after calibration and blend) */
 	bool has_body;
 	eb_body body;             /* height and span the converter measured */
-	ebt_eval_arm_truth arms;  /* true arm geometry in the first frame (the T-pose) */
+	ebt_eval_arm_truth arms;  /* true arm lengths (first frame) */
 } ebt_eval_clip;
 
-/* Loads and converts a BVH file at `rate` frames per second. On failure the
- * clip is left empty and `err` says what was wrong with which file. */
-bool ebt_eval_clip_load(const char *path, double rate, ebt_eval_clip *out_clip, char *err,
-                        size_t err_size);
-bool ebt_eval_clip_from_bvh(const bvh_file *file, const char *name, double rate,
-                            ebt_eval_clip *out_clip, char *err, size_t err_size);
+/* Loads and converts a BVH file at `rate` frames per second, its joints
+ * found by name (bvh_naming.h) or, when `map_path` is not NULL, by that JSON
+ * map as bvh2trace --map does. On failure the clip is left empty and `err`
+ * says what was wrong with which file. */
+bool ebt_eval_clip_load(const char *path, const char *map_path, double rate, ebt_eval_clip *out_clip,
+                        char *err, size_t err_size);
+/* `mapping` may be NULL (found by name); `name` also labels errors. */
+bool ebt_eval_clip_from_bvh(const bvh_file *file, const bvh_mapping *mapping, const char *name,
+                            double rate, ebt_eval_clip *out_clip, char *err, size_t err_size);
 
 /* Takes over a trace whose frames all carry the true joints (tests). */
 bool ebt_eval_clip_from_trace(ebt_trace *trace, const char *name, size_t first_motion,

@@ -80,38 +80,36 @@ double ebt_eval_mean_jerk(const vec3 *points, size_t count, size_t stride, doubl
 	return sum / (double)(count - 3) / (dt * dt * dt);
 }
 
-/* sum_t dot(d_est[t], d_truth[t - shift]) over every track, per overlapping sample. */
+/* sum_t dot(d_est[t], d_truth[t - shift]) over every track, with t over the
+ * same samples for every shift up to `max_shift`, so that the correlations
+ * differ only by the shift. */
 static double correlation(const vec3 *truth, const vec3 *estimate, size_t count, size_t tracks,
-                          int shift)
+                          int shift, int max_shift)
 {
 	double sum = 0.0;
-	size_t overlap = 0;
 	for (size_t tr = 0; tr < tracks; tr++) {
 		const vec3 *a = truth + tr * count, *b = estimate + tr * count;
-		for (size_t t = 1; t < count; t++) {
-			long u = (long)t - shift;
-			if (u < 1 || u >= (long)count)
-				continue;
+		for (size_t t = (size_t)max_shift + 1; t + (size_t)max_shift < count; t++) {
+			size_t u = (size_t)((long)t - shift);
 			double d = 0.0;
 			for (int k = 0; k < 3; k++)
 				d += ((double)b[t][k] - b[t - 1][k]) * ((double)a[u][k] - a[u - 1][k]);
 			sum += d;
-			overlap++;
 		}
 	}
-	return overlap > 0 ? sum / (double)overlap : 0.0;
+	return sum;
 }
 
 bool ebt_eval_lag(const vec3 *truth, const vec3 *estimate, size_t count, size_t tracks,
                   int max_shift, double *out_shift)
 {
 	*out_shift = 0.0;
-	if (count < 3 || tracks == 0 || max_shift < 0 || (size_t)max_shift + 2 > count)
+	if (count < 3 || tracks == 0 || max_shift < 0 || 2 * (size_t)max_shift + 2 > count)
 		return false;
 	int best = 0;
 	double best_c = -INFINITY;
 	for (int k = -max_shift; k <= max_shift; k++) {
-		double c = correlation(truth, estimate, count, tracks, k);
+		double c = correlation(truth, estimate, count, tracks, k, max_shift);
 		if (c > best_c) {
 			best_c = c;
 			best = k;
@@ -121,8 +119,8 @@ bool ebt_eval_lag(const vec3 *truth, const vec3 *estimate, size_t count, size_t 
 		return false;
 	double shift = best;
 	if (best > -max_shift && best < max_shift) {
-		double cm = correlation(truth, estimate, count, tracks, best - 1);
-		double cp = correlation(truth, estimate, count, tracks, best + 1);
+		double cm = correlation(truth, estimate, count, tracks, best - 1, max_shift);
+		double cp = correlation(truth, estimate, count, tracks, best + 1, max_shift);
 		double curvature = cm - 2.0 * best_c + cp;
 		if (curvature < 0.0)
 			shift += 0.5 * (cm - cp) / curvature;

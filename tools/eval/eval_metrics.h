@@ -44,8 +44,9 @@ double ebt_eval_mean_jerk(const vec3 *points, size_t count, size_t stride, doubl
 
 /* The delay of `estimate` behind `truth` in samples, by cross-correlation of
  * their first differences (so constant offsets do not count): the shift k
- * in [-max_shift, max_shift] maximising sum_t dot(d_est[t], d_truth[t - k]),
- * refined between samples by a parabola through the peak. Trajectories are
+ * in [-max_shift, max_shift] maximising sum_t dot(d_est[t], d_truth[t - k])
+ * (t over the samples every shift can use), refined between samples by a
+ * parabola through the peak. Needs count > 2 * max_shift + 1. Trajectories are
  * `tracks` vec3 series of `count` samples each, stored one after another
  * (track i at points + i * count); their correlations are summed. False when
  * nothing moves. */

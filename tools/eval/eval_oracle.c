@@ -18,22 +18,17 @@ void ebt_eval_arm_truth_measure(const eb_pose truth[EB_JOINT_COUNT], ebt_eval_ar
 		lower += glm_vec3_distance((float *)truth[chain[s][1]].position,
 		                           (float *)truth[chain[s][2]].position);
 	}
-	const float *l = truth[EB_JOINT_LEFT_UPPER_ARM].position;
-	const float *r = truth[EB_JOINT_RIGHT_UPPER_ARM].position;
 	out_truth->upper_arm = 0.5f * upper;
 	out_truth->lower_arm = 0.5f * lower;
-	out_truth->half_shoulders = 0.5f * glm_vec3_distance((float *)l, (float *)r);
-	out_truth->shoulder_drop =
-		glm_max(truth[EB_JOINT_NECK].position[1] - 0.5f * (l[1] + r[1]), 0.0f);
 }
 
 void ebt_eval_oracle_apply(eb_avatar *avatar, const ebt_eval_arm_truth *truth)
 {
 	eb_proportions *p = &avatar->proportions;
+	if (p->upper_arm_length == truth->upper_arm && p->lower_arm_length == truth->lower_arm)
+		return;
 	p->upper_arm_length = truth->upper_arm;
 	p->lower_arm_length = truth->lower_arm;
-	p->clavicle_length = truth->half_shoulders;
-	p->clavicle_drop = truth->shoulder_drop;
 	eb_skeleton_build(p, &avatar->skeleton);
 	avatar->skeleton_changed++;
 }

@@ -48,7 +48,7 @@ const char *ebt_eval_arms_name(ebt_eval_arm_method method, eb_arm_solver_kind ki
 	}
 }
 
-static void input_from_frame(const ebt_frame *f, bool buttons, eb_input *out)
+static void input_from_frame(const ebt_frame *f, eb_input *out)
 {
 	memset(out, 0, sizeof(*out));
 	out->head = f->head.pose;
@@ -57,8 +57,6 @@ static void input_from_frame(const ebt_frame *f, bool buttons, eb_input *out)
 		out->grip[s] = f->hands[s].grip.pose;
 		out->grip_valid[s] = f->hands[s].grip.valid;
 	}
-	if (!buttons)
-		return;
 	const ebt_buttons *l = &f->hands[EB_SIDE_LEFT].buttons, *r = &f->hands[EB_SIDE_RIGHT].buttons;
 	out->buttons[EB_BUTTON_RIGHT_A] = r->primary;
 	out->buttons[EB_BUTTON_RIGHT_B] = r->secondary;
@@ -222,13 +220,8 @@ bool ebt_eval_run(const ebt_eval_clip *clip, const ebt_eval_setup *setup, ebt_ev
 	out->frames = frames;
 	out->frame_rate = trace->frame_rate;
 	run_state r = {.setup = setup};
-	eb_config config = setup->config;
-	const eb_body *body = NULL;
-	if (setup->oracle && clip->has_body) {
-		config.body_override = clip->body;
-		body = &clip->body;
-	}
-	r.avatar = eb_avatar_create(&config, body);
+	const eb_config config = setup->config;
+	r.avatar = eb_avatar_create(&config, NULL);
 	float *scratch = malloc(2 * frames * sizeof(float));
 	vec3 *yaw_t = malloc(frames * sizeof(vec3)), *yaw_e = malloc(frames * sizeof(vec3));
 	if (r.avatar == NULL || scratch == NULL || yaw_t == NULL || yaw_e == NULL ||
@@ -241,16 +234,16 @@ bool ebt_eval_run(const ebt_eval_clip *clip, const ebt_eval_setup *setup, ebt_ev
 		ebt_eval_result_fini(out);
 		return false;
 	}
-	if (setup->oracle)
-		ebt_eval_oracle_apply(r.avatar, &clip->arms);
 	for (int s = 0; s < EB_SIDE_COUNT; s++)
 		ebt_baseline_ccd_init(&r.ccd[s]);
 
 	for (size_t i = 0; i < trace->frame_count; i++) {
 		const ebt_frame *f = &trace->frames[i];
 		eb_input in;
-		input_from_frame(f, !setup->oracle, &in);
+		input_from_frame(f, &in);
 		float dt = i > 0 ? (float)(f->time - trace->frames[i - 1].time) : 0.0f;
+		if (setup->oracle)
+			ebt_eval_oracle_apply(r.avatar, &clip->arms);
 		eb_avatar_step(r.avatar, &in, dt);
 		memcpy(r.joints, eb_avatar_joints(r.avatar), sizeof(r.joints));
 		const eb_skeleton *sk = eb_avatar_skeleton(r.avatar);
@@ -284,6 +277,8 @@ bool ebt_eval_run(const ebt_eval_clip *clip, const ebt_eval_setup *setup, ebt_ev
 			out->calibration_reason = e.reason;
 	}
 	out->body = eb_avatar_body(r.avatar);
+	out->upper_arm = r.upper_length;
+	out->lower_arm = r.lower_length;
 	summarise(out, scratch);
 	double shift;
 	out->summary.has_yaw_lag =

@@ -64,9 +64,10 @@ typedef struct ebt_eval_result {
 	float *estimate_yaw, *truth_yaw;      /* frames chest headings, radians (ebt_eval_yaw) */
 	ebt_eval_summary summary;
 	double jerk_estimate, jerk_truth;     /* mean elbow jerk, m/s^3 */
-	bool calibrated;                      /* calibration completed (oracle: false) */
+	bool calibrated;                      /* calibration completed */
 	eb_calibration_reason calibration_reason; /* why the last attempt failed, if it did */
 	eb_body body;                         /* body in force at the end */
+	float upper_arm, lower_arm;           /* arm lengths the avatar used at the end, metres */
 } ebt_eval_result;
 
 bool ebt_eval_run(const ebt_eval_clip *clip, const ebt_eval_setup *setup, ebt_eval_result *out_result,

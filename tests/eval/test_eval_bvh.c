@@ -1,0 +1,244 @@
+/* embody-eval on BVH input: the synthetic skeleton of the converter tests in
+ * every naming style, units and up axis gives the same scores; the wrist sits
+ * on every reachable target; the oracle arms are the true ones; malformed and
+ * unmappable files are refused with a message and no numbers.
+ *   test_eval_bvh EMBODY_EVAL_EXECUTABLE */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmocka.h>
+
+#include "bvh_synth.h"
+#include "eval_run.h"
+
+static const char *eval_exe;
+
+static void clip_of(const synth_options *o, ebt_eval_clip *out)
+{
+	char *text = synth_bvh(o);
+	assert_non_null(text);
+	bvh_file file;
+	char err[512];
+	if (!bvh_parse(text, strlen(text), &file, err, sizeof(err)))
+		fail_msg("%s", err);
+	free(text);
+	if (!ebt_eval_clip_from_bvh(&file, NULL, "synth", 90.0, out, err, sizeof(err)))
+		fail_msg("%s", err);
+	bvh_file_fini(&file);
+}
+
+static void run(const ebt_eval_clip *clip, bool oracle, ebt_eval_result *r)
+{
+	ebt_eval_setup s = {.arms = EBT_EVAL_ARMS_SOLVER, .oracle = oracle};
+	eb_config_init_default(&s.config);
+	char err[256];
+	assert_true(ebt_eval_run(clip, &s, r, err, sizeof(err)));
+}
+
+static void synth_defaults_long(synth_options *o)
+{
+	synth_defaults(o);
+	o->frames = 60; /* 2 s */
+}
+
+static void calibrates_and_reaches(void **state)
+{
+	(void)state;
+	synth_options o;
+	synth_defaults_long(&o);
+	ebt_eval_clip clip;
+	clip_of(&o, &clip);
+	/* scored from the first motion frame: not the calibration T-pose or the blend */
+	assert_true(clip.trace.frames[clip.first_motion].time >= 3.5 - 1e-9);
+	assert_true(clip.trace.frames[clip.first_motion - 1].time < 3.5 - 1e-9);
+	ebt_eval_result r;
+	run(&clip, false, &r);
+	assert_true(r.calibrated);
+	const ebt_eval_stats *st = r.summary.stats;
+	assert_true(st[EBT_EVAL_WRIST].count > 0);
+	assert_true(st[EBT_EVAL_WRIST].p95 < 1.0); /* mm: the controllers are on the true wrists */
+	assert_true(st[EBT_EVAL_ELBOW].mean > 0.0);
+	ebt_eval_result_fini(&r);
+
+	run(&clip, true, &r);
+	assert_float_equal(r.upper_arm, SYNTH_UPPER_ARM, 1e-3);
+	assert_float_equal(r.lower_arm, SYNTH_FOREARM, 1e-3);
+	ebt_eval_result_fini(&r);
+	ebt_eval_clip_fini(&clip);
+}
+
+static void every_style_scores_the_same(void **state)
+{
+	(void)state;
+	synth_options o;
+	synth_defaults_long(&o);
+	ebt_eval_clip clip;
+	clip_of(&o, &clip);
+	ebt_eval_result ref;
+	run(&clip, false, &ref);
+	ebt_eval_clip_fini(&clip);
+	for (int v = 0; v < 4; v++) {
+		synth_defaults_long(&o);
+		if (v == 0)
+			o.names = SYNTH_NAMES_COLLAR;
+		if (v == 1) {
+			o.names = SYNTH_NAMES_SUFFIX;
+			o.units_per_metre = 100.0f;
+		}
+		if (v == 2)
+			o.z_up = true;
+		if (v == 3) {
+			o.arm_axis = SYNTH_AXIS_NEG_Y;
+			o.order = "XYZ";
+		}
+		clip_of(&o, &clip);
+		ebt_eval_result r;
+		run(&clip, false, &r);
+		for (int m = 0; m < EBT_EVAL_METRIC_COUNT; m++) {
+			if (m == EBT_EVAL_WRIST_ANGLE && v == 3)
+				continue; /* a different rest axis, the same arm twist by the converter's rule */
+			double tol = 0.02 + 0.01 * ref.summary.stats[m].mean;
+			if (fabs(r.summary.stats[m].mean - ref.summary.stats[m].mean) > tol)
+				fail_msg("variant %d: %s mean %.4f, canonical %.4f", v,
+				         ebt_eval_metric_key((ebt_eval_metric)m), r.summary.stats[m].mean,
+				         ref.summary.stats[m].mean);
+		}
+		ebt_eval_result_fini(&r);
+		ebt_eval_clip_fini(&clip);
+	}
+	ebt_eval_result_fini(&ref);
+}
+
+static char *write_temp(const char *text)
+{
+	char *path = strdup("/tmp/eval_bvh_XXXXXX");
+	assert_non_null(path);
+	int fd = mkstemp(path);
+	assert_true(fd >= 0);
+	size_t n = strlen(text);
+	assert_int_equal(write(fd, text, n), (ssize_t)n);
+	close(fd);
+	return path;
+}
+
+/* Runs embody-eval on one file: exit status, and what it printed on stdout and stderr. */
+static int run_exe(const char *path, char *out, size_t out_size, char *err, size_t err_size)
+{
+	char out_path[] = "/tmp/eval_out_XXXXXX", err_path[] = "/tmp/eval_err_XXXXXX";
+	int fo = mkstemp(out_path), fe = mkstemp(err_path);
+	assert_true(fo >= 0 && fe >= 0);
+	pid_t pid = fork();
+	assert_true(pid >= 0);
+	if (pid == 0) {
+		dup2(fo, 1);
+		dup2(fe, 2);
+		execl(eval_exe, eval_exe, "--solver", "two_bone", path, (char *)NULL);
+		_exit(127);
+	}
+	int status = 0;
+	assert_int_equal(waitpid(pid, &status, 0), pid);
+	FILE *f = fdopen(fo, "r");
+	rewind(f);
+	size_t n = fread(out, 1, out_size - 1, f);
+	out[n] = '\0';
+	fclose(f);
+	f = fdopen(fe, "r");
+	rewind(f);
+	n = fread(err, 1, err_size - 1, f);
+	err[n] = '\0';
+	fclose(f);
+	unlink(out_path);
+	unlink(err_path);
+	return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+static void expect_refused(const char *text, const char *message)
+{
+	char *path = write_temp(text);
+	char why[512];
+	ebt_eval_clip clip;
+	assert_false(ebt_eval_clip_load(path, NULL, 90.0, &clip, why, sizeof(why)));
+	if (strstr(why, path) == NULL)
+		fail_msg("the message does not name the file: %s", why);
+	if (strstr(why, message) == NULL)
+		fail_msg("expected '%s' in: %s", message, why);
+	assert_int_equal(clip.trace.frame_count, 0);
+
+	static char out[1 << 16], err[4096];
+	int status = run_exe(path, out, sizeof(out), err, sizeof(err));
+	assert_int_equal(status, 1);
+	assert_string_equal(out, ""); /* no table: no number that could be taken for a result */
+	if (strstr(err, message) == NULL)
+		fail_msg("expected '%s' on stderr: %s", message, err);
+	unlink(path);
+	free(path);
+}
+
+static char *replace(const char *text, const char *from, const char *to)
+{
+	size_t n = strlen(text), a = strlen(from), b = strlen(to);
+	char *out = malloc(n * (b > a ? b - a + 1 : 1) + 1), *w = out;
+	assert_non_null(out);
+	for (const char *r = text; *r;) {
+		if (strncmp(r, from, a) == 0) {
+			memcpy(w, to, b);
+			w += b;
+			r += a;
+		} else {
+			*w++ = *r++;
+		}
+	}
+	*w = '\0';
+	return out;
+}
+
+static void malformed_and_unmappable_files_are_refused(void **state)
+{
+	(void)state;
+	synth_options o;
+	synth_defaults(&o);
+	char *good = synth_bvh(&o);
+	assert_non_null(good);
+
+	/* truncated inside the motion */
+	char *cut = strdup(good);
+	cut[strlen(cut) * 9 / 10] = '\0';
+	expect_refused(cut, "line ");
+	free(cut);
+	expect_refused("this is not motion capture\n", "expected HIERARCHY");
+	expect_refused("", "expected HIERARCHY");
+
+	/* a skeleton without a left upper arm the presets know */
+	char *renamed = replace(good, "LeftArm", "LeftBicep");
+	expect_refused(renamed, "cannot map the skeleton");
+	free(renamed);
+	free(good);
+
+	static char out[1 << 16], err[4096];
+	assert_int_equal(run_exe("/nonexistent/clip.bvh", out, sizeof(out), err, sizeof(err)), 1);
+	assert_string_equal(out, "");
+	assert_non_null(strstr(err, "/nonexistent/clip.bvh"));
+}
+
+int main(int argc, char **argv)
+{
+	if (argc != 2) {
+		fprintf(stderr, "usage: %s EMBODY_EVAL_EXECUTABLE\n", argv[0]);
+		return 2;
+	}
+	eval_exe = argv[1];
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(calibrates_and_reaches),
+		cmocka_unit_test(every_style_scores_the_same),
+		cmocka_unit_test(malformed_and_unmappable_files_are_refused),
+	};
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}
