@@ -116,7 +116,7 @@ replay_env.set('XR_RUNTIME_JSON',
   meson.project_build_root() / 'tools/replay-runtime/embody_replay_runtime.json')
 replay_env.set('XR_ENABLE_API_LAYERS', '')
 replay_env.set('LSAN_OPTIONS',
-  'suppressions=' + meson.current_source_dir() / 'replay/lsan.supp')
+  'suppressions=' + meson.current_source_dir() / 'replay/lsan.supp' + ':print_suppressions=0')
 replay_make_trace = files('replay/make_trace.c')
 test('replay_runtime', executable('test_replay_runtime', 'replay/test_runtime.c',
     replay_make_trace,
@@ -257,4 +257,19 @@ if cairo_dep.found() and is_variable('embody_client_exe') and is_variable('bvh2t
     depends: [embody_layer, replay_runtime],
     env: shm_lsan_env,
     suite: 'shm', timeout: 120)
+endif
+
+# --- eval [eval area]
+if is_variable('embody_eval_exe')
+  test('eval_metrics', executable('test_eval_metrics', 'eval/test_eval_metrics.c',
+      dependencies: [embody_eval_dep, cmocka_dep]),
+    suite: 'eval')
+  test('eval_run', executable('test_eval_run', 'eval/test_eval_run.c',
+      dependencies: [embody_eval_dep, cmocka_dep]),
+    suite: 'eval')
+  test('eval_bvh', executable('test_eval_bvh', 'eval/test_eval_bvh.c', files('bvh/bvh_synth.c'),
+      include_directories: include_directories('bvh'),
+      dependencies: [embody_eval_dep, cmocka_dep]),
+    args: [embody_eval_exe],
+    suite: 'eval')
 endif
