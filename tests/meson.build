@@ -116,7 +116,7 @@ replay_env.set('XR_RUNTIME_JSON',
   meson.project_build_root() / 'tools/replay-runtime/embody_replay_runtime.json')
 replay_env.set('XR_ENABLE_API_LAYERS', '')
 replay_env.set('LSAN_OPTIONS',
-  'suppressions=' + meson.current_source_dir() / 'replay/lsan.supp')
+  'suppressions=' + meson.current_source_dir() / 'replay/lsan.supp' + ':print_suppressions=0')
 replay_make_trace = files('replay/make_trace.c')
 test('replay_runtime', executable('test_replay_runtime', 'replay/test_runtime.c',
     replay_make_trace,
