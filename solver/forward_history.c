@@ -316,7 +316,10 @@ float eb_forward_history_step(eb_forward_history_state *state, const eb_forward_
 		float together = glm_smoothstep(EB_HISTORY_TURN_LO, EB_HISTORY_TURN_HI, fabsf(head_turn)) *
 		                 glm_smoothstep(EB_HISTORY_TURN_LO, EB_HISTORY_TURN_HI, fabsf(hands_turn)) *
 		                 glm_smoothstep(EB_HISTORY_TURN_RATIO_LO, EB_HISTORY_TURN_RATIO_HI, ratio);
-		rate_turn = (1.0f - head_stable) * together;
+		/* ... measured against a history of both, not against the first samples */
+		float history = glm_smoothstep(EB_HISTORY_COVERAGE_LO, EB_HISTORY_COVERAGE_HI,
+		                               glm_min(coverage, hands_coverage));
+		rate_turn = (1.0f - head_stable) * together * history;
 		turn_target = newest_hands_yaw + 0.5f * eb_forward_wrap(newest_head_yaw - newest_hands_yaw);
 	}
 
