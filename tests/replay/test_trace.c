@@ -238,6 +238,17 @@ static void test_sample_interpolates_poses_and_steps_buttons(void **state)
 	assert_int_equal(ebt_trace_frame_at(&t, 1.1), 1);
 	assert_float_equal(ebt_trace_duration(&t), 0.1, 1e-12);
 	ebt_trace_fini(&t);
+	/* an empty trace samples to "nothing tracked" */
+	ebt_trace empty;
+	assert_true(ebt_trace_init(&empty, 90.0, "unit test", "CC0", NULL));
+	ebt_trace_sample(&empty, 3.0, &s);
+	assert_false(s.head.valid);
+	assert_false(s.hands[EB_SIDE_LEFT].grip.valid);
+	assert_int_equal(s.truth_mask, 0);
+	err[0] = '\0';
+	assert_null(ebt_trace_to_json(&empty, err, sizeof(err)));
+	assert_non_null(strstr(err, "at least one frame"));
+	ebt_trace_fini(&empty);
 }
 
 int main(void)

@@ -94,8 +94,8 @@ bool ebt_trace_write_file(const char *path, const ebt_trace *trace, char *err, s
 /* The state at any time: positions lerped and rotations slerped between the
  * two neighbouring frames where both are valid, otherwise (and for buttons,
  * validity and the truth mask) the state of the latest frame at or before
- * `time`. Clamped to the first/last frame outside the trace. The trace must
- * have at least one frame. Allocates nothing. */
+ * `time`. Clamped to the first/last frame outside the trace; an empty trace
+ * gives ebt_frame_init's frame (nothing valid). Allocates nothing. */
 void ebt_trace_sample(const ebt_trace *trace, double time, ebt_frame *out_frame);
 
 /* Index of the latest frame with time <= `time` (0 before the first). */

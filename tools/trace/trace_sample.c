@@ -28,6 +28,11 @@ static void blend_tracked(const ebt_tracked_pose *a, const ebt_tracked_pose *b, 
 
 void ebt_trace_sample(const ebt_trace *trace, double time, ebt_frame *out_frame)
 {
+	if (trace->frame_count == 0) {
+		ebt_frame_init(out_frame);
+		out_frame->time = time;
+		return;
+	}
 	size_t i = ebt_trace_frame_at(trace, time);
 	const ebt_frame *a = &trace->frames[i];
 	*out_frame = *a;
