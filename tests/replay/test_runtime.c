@@ -770,6 +770,38 @@ static void test_higher_priority_set_takes_the_button(void **state)
 	app_destroy(&a);
 }
 
+static void test_loop_and_controller_choice(void **state)
+{
+	(void)state;
+	setenv("EMBODY_REPLAY_LOOP", "1", 1);
+	setenv("EMBODY_REPLAY_CONTROLLER", "index", 1);
+	app a;
+	app_create(&a);
+	XrInstance inst = a.instance;
+	XrActionSet set = make_set(inst, "choice", 0);
+	XrAction act = make_action(set, "act", XR_ACTION_TYPE_BOOLEAN_INPUT, NULL, 0);
+	XrPath touch = path_of(inst, "/interaction_profiles/oculus/touch_controller");
+	XrPath index = path_of(inst, "/interaction_profiles/valve/index_controller");
+	XrActionSuggestedBinding b = {act, path_of(inst, "/user/hand/left/input/a/click")};
+	XR_OK(suggest(inst, index, &b, 1));
+	b.binding = path_of(inst, "/user/hand/left/input/x/click");
+	XR_OK(suggest(inst, touch, &b, 1));
+	XR_OK(attach(a.session, &set, 1));
+	XrInteractionProfileState ps = {.type = XR_TYPE_INTERACTION_PROFILE_STATE};
+	XR_OK(xrGetCurrentInteractionProfile(a.session, path_of(inst, "/user/hand/left"), &ps));
+	/* the runtime "has" Index controllers and the application knows them */
+	assert_int_equal(ps.interactionProfile, index);
+	app_begin(&a);
+	XrTime t0 = wait_frame(&a);
+	XrSpaceLocation loc = {.type = XR_TYPE_SPACE_LOCATION};
+	/* looping: one trace length (FRAMES periods) later it starts again */
+	XR_OK(xrLocateSpace(a.view, a.stage, at(t0, FRAMES + 5), &loc));
+	assert_pose_near(&loc.pose, &trace.frames[5].head.pose, 1e-5f);
+	unsetenv("EMBODY_REPLAY_LOOP");
+	unsetenv("EMBODY_REPLAY_CONTROLLER");
+	app_destroy(&a);
+}
+
 static void test_strings_and_time_conversion(void **state)
 {
 	(void)state;
@@ -851,6 +883,7 @@ int main(void)
 		cmocka_unit_test(test_local_is_stage_raised_and_turned),
 		cmocka_unit_test(test_views_are_eyes_of_the_head),
 		cmocka_unit_test(test_higher_priority_set_takes_the_button),
+		cmocka_unit_test(test_loop_and_controller_choice),
 		cmocka_unit_test(test_strings_and_time_conversion),
 		cmocka_unit_test(test_bad_trace_refuses_the_instance),
 	};
