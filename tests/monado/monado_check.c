@@ -23,6 +23,7 @@
 #include <cjson/cJSON.h>
 
 #define JOINTS 14
+#define USAGE (-1) /* bad arguments: main prints the usage */
 #define MAX_LINE (1 << 20)
 
 __attribute__((format(printf, 1, 2)))
@@ -79,6 +80,13 @@ static bool read_lines(const char *path, lines *out)
 	}
 	free(buf);
 	fclose(f);
+	if (!ok) {
+		for (size_t i = 0; i < out->count; i++)
+			cJSON_Delete(out->items[i]);
+		free(out->items);
+		out->items = NULL;
+		out->count = 0;
+	}
 	return ok;
 }
 
@@ -150,7 +158,7 @@ static const int bones[][2] = {{LEFT_UPPER_ARM, LEFT_LOWER_ARM}, {LEFT_LOWER_ARM
 static int check_avatar(int argc, char **argv)
 {
 	if (argc < 1)
-		return 2;
+		return USAGE;
 	bool want_calibrated = false, want_head = false, want_hand = false;
 	double head_min = 0, head_max = 0, hand_point[3] = {0}, hand_radius = 0;
 	int hand_joint = LEFT_HAND;
@@ -171,7 +179,7 @@ static int check_avatar(int argc, char **argv)
 			i += 5;
 		} else {
 			fprintf(stderr, "monado_check avatar: unknown argument %s\n", argv[i]);
-			return 2;
+			return USAGE;
 		}
 	}
 	lines l;
@@ -247,7 +255,7 @@ static bool calibrated_body(const lines *l, double *out_height, double *out_span
 static int check_body(int argc, char **argv)
 {
 	if (argc != 3)
-		return 2;
+		return USAGE;
 	lines ref, test;
 	if (!read_lines(argv[0], &ref))
 		return 2;
@@ -304,7 +312,7 @@ static bool same_actions(const cJSON *a, const cJSON *b, char *what, size_t size
 static int check_same_input(int argc, char **argv)
 {
 	if (argc != 3)
-		return 2;
+		return USAGE;
 	lines without, with;
 	if (!read_lines(argv[0], &without))
 		return 2;
@@ -352,17 +360,19 @@ static int check_same_input(int argc, char **argv)
 
 int main(int argc, char **argv)
 {
-	int r = 2;
+	int r = USAGE;
 	if (argc >= 2 && strcmp(argv[1], "avatar") == 0)
 		r = check_avatar(argc - 2, argv + 2);
 	else if (argc >= 2 && strcmp(argv[1], "body") == 0)
 		r = check_body(argc - 2, argv + 2);
 	else if (argc >= 2 && strcmp(argv[1], "same-input") == 0)
 		r = check_same_input(argc - 2, argv + 2);
-	if (r == 2)
+	if (r == USAGE) {
+		r = 2;
 		fprintf(stderr, "usage: monado_check avatar DUMP [--calibrated] [--head-y MIN MAX] "
 		                "[--hand left|right X Y Z R]\n"
 		                "       monado_check body REFERENCE DUMP TOLERANCE\n"
 		                "       monado_check same-input WITHOUT WITH TOLERANCE\n");
+	}
 	return r;
 }
