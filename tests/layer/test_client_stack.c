@@ -230,6 +230,36 @@ static void trace_presses_calibrate(void **state)
 	run_free(&r);
 }
 
+/* The config file moves the calibration buttons: with advance on the left X
+ * (never pressed in the trace) the trace's A presses calibrate nothing. */
+static void config_moves_the_calibration_buttons(void **state)
+{
+	(void)state;
+	char path[700], command[800];
+	snprintf(command, sizeof(command), "rm -rf '%s/embody'", state_dir);
+	assert_int_equal(system(command), 0);
+	snprintf(path, sizeof(path), "%s/config.json", state_dir);
+	FILE *file = fopen(path, "w");
+	assert_non_null(file);
+	fputs("{\"calibration\": {\"bindings\": {\"/interaction_profiles/oculus/touch_controller\": "
+	      "{\"advance\": \"/user/hand/left/input/x/click\", \"cancel\": \"/user/hand/left/input/y/click\"}}},"
+	      " \"no_such_key\": 1}",
+	      file);
+	fclose(file);
+	setenv("EMBODY_CONFIG", path, 1);
+	static run r;
+	run_client(true, "touch", "--avatar", &r);
+	unsetenv("EMBODY_CONFIG");
+	int active = 0;
+	for (int i = 0; i < r.count; i++) {
+		const cJSON *avatar = cJSON_GetObjectItem(r.lines[i], "avatar");
+		assert_string_equal(cJSON_GetObjectItem(avatar, "calibration")->valuestring, "idle_uncalibrated");
+		active += cJSON_IsTrue(cJSON_GetObjectItem(avatar, "active"));
+	}
+	assert_true(active > r.count * 9 / 10); /* the rest of the config still applies: the avatar runs */
+	run_free(&r);
+}
+
 int main(int argc, char **argv)
 {
 	if (argc != 5) {
@@ -265,6 +295,7 @@ int main(int argc, char **argv)
 		cmocka_unit_test(identical_with_zero_set_sync),
 		cmocka_unit_test(joints_follow_the_base_space),
 		cmocka_unit_test(trace_presses_calibrate),
+		cmocka_unit_test(config_moves_the_calibration_buttons),
 	};
 	int failed = cmocka_run_group_tests(tests, NULL, NULL);
 	char command[700];
