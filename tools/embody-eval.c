@@ -1,8 +1,9 @@
 /* embody-eval: how close the avatar comes to motion-capture ground truth.
- *   embody-eval [--solver NAME] [--estimator NAME] [--oracle] [--rate HZ]
+ *   embody-eval [--solver NAME] [--estimator NAME] [--oracle] [--true-torso] [--rate HZ]
  *               [--map JOINTS.json] [--json FILE] [--plots DIR] FILE.bvh...
  * Every clip goes through bvh2trace's conversion (tools/bvh/bvh_to_trace.h);
  * --map names the joints as bvh2trace --map does (for every clip).
+ * --oracle and --true-torso are diagnostics (eval_oracle.h, eval_run.h).
  * Without --solver every arm solver with every estimator runs, and the two
  * reference baselines (baseline_two_bone with the history estimator,
  * baseline_ccd with slerp, as in the reference's two avatars). Prints
@@ -25,13 +26,13 @@
 static void usage(FILE *out)
 {
 	fputs("usage: embody-eval [--solver two_bone|ccd|fabrik|baseline_two_bone|baseline_ccd]\n"
-	      "                   [--estimator history|slerp] [--oracle] [--rate HZ]\n"
+	      "                   [--estimator history|slerp] [--oracle] [--true-torso] [--rate HZ]\n"
 	      "                   [--map JOINTS.json] [--json FILE] [--plots DIR] FILE.bvh...\n",
 	      out);
 }
 
 typedef struct options {
-	bool has_solver, has_estimator, oracle;
+	bool has_solver, has_estimator, oracle, true_torso;
 	ebt_eval_arm_method arms;
 	eb_config config; /* arm_solver / forward as chosen */
 	double rate;
@@ -56,6 +57,10 @@ static int parse(int argc, char **argv, options *o)
 		}
 		if (strcmp(a, "--oracle") == 0) {
 			o->oracle = true;
+			continue;
+		}
+		if (strcmp(a, "--true-torso") == 0) {
+			o->true_torso = true;
 			continue;
 		}
 		if (strcmp(a, "--solver") == 0 && i + 1 < argc &&
@@ -126,6 +131,7 @@ static void add_setup(ebt_eval_setup *setups, int *count, const options *o, ebt_
 	s->config.arm_solver = kind;
 	s->config.forward = forward;
 	s->oracle = o->oracle;
+	s->true_torso = o->true_torso;
 }
 
 /* The reference's baselines run with their own avatar's estimator unless one is given. */
@@ -244,6 +250,31 @@ static int best_run(const ebt_eval_run_set *runs, int count)
 	return best >= 0 ? best : 0;
 }
 
+static void target(const char *what, double value, const char *unit, double limit)
+{
+	printf("| %s | %.2f %s | ≤ %g %s | %s |\n", what, value, unit, limit, unit,
+	       value <= limit ? "met" : "MISSED");
+}
+
+static void print_targets(const ebt_eval_run_set *run)
+{
+	char label[64];
+	const ebt_eval_summary *s = &run->overall;
+	printf("Targets, best configuration (%s%s), all clips together:\n\n",
+	       setup_label(&run->setup, label, sizeof(label)),
+	       run->setup.oracle ? ", oracle" : run->setup.true_torso ? ", true torso" : ", calibrated");
+	printf("| measure | value | target | |\n|---|---|---|---|\n");
+	target("elbow error, mean", s->stats[EBT_EVAL_ELBOW].mean, "cm", 4.0);
+	target("elbow error, p95", s->stats[EBT_EVAL_ELBOW].p95, "cm", 8.0);
+	target("shoulder error, mean", s->stats[EBT_EVAL_SHOULDER].mean, "cm", 2.5);
+	target("torso yaw error, mean", s->stats[EBT_EVAL_YAW].mean, "°", 8.0);
+	target("wrist error when reachable, max", s->stats[EBT_EVAL_WRIST].max, "mm", 5.0);
+	printf("\nReachable wrist targets within 5 mm: %.2f%% of %zu (%.1f%% of all arm samples are "
+	       "reachable: the target no farther from the avatar's shoulder than its arm reaches, nor "
+	       "nearer than its elbow bends).\n",
+	       100.0 * s->wrist_within_5mm, s->stats[EBT_EVAL_WRIST].count, 100.0 * s->reachable_share);
+}
+
 /* Frames with the largest elbow error, at least 0.5 s apart. */
 static void print_worst(const ebt_eval_run_set *run, const ebt_eval_clip *clips, int clip_count)
 {
@@ -307,10 +338,13 @@ int main(int argc, char **argv)
 	}
 	if (status == 0) {
 		int best = best_run(runs, run_count);
-		printf("Clips (%.0f Hz; %s):\n\n", o.rate,
+		printf("Clips (%.0f Hz; %s%s):\n\n", o.rate,
 		       o.oracle ? "oracle: calibrated, then the true upper and lower arm lengths"
-		                : "the avatar calibrates from the converter's T-pose");
+		                : "the avatar calibrates from the converter's T-pose",
+		       o.true_torso ? "; the arms hang from the TRUE torso" : "");
 		print_calibration(&runs[best], clips, o.file_count);
+		printf("\n");
+		print_targets(&runs[best]);
 		printf("\nAll clips together:\n\n");
 		print_overall(runs, run_count);
 		printf("\nPer clip:\n\n");

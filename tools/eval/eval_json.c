@@ -19,7 +19,8 @@ static bool add_summary(cJSON *o, const ebt_eval_summary *s)
 		     add_number(j, "p95", st->p95) && add_number(j, "max", st->max) &&
 		     add_number(j, "count", (double)st->count);
 	}
-	ok = ok && add_number(o, "reachable_share", s->reachable_share) && add_number(o, "jitter", s->jitter);
+	ok = ok && add_number(o, "reachable_share", s->reachable_share) &&
+	     add_number(o, "wrist_within_5mm_share", s->wrist_within_5mm) && add_number(o, "jitter", s->jitter);
 	ok = ok && (s->has_lag ? add_number(o, "lag_ms", s->lag_ms) : cJSON_AddNullToObject(o, "lag_ms") != NULL);
 	ok = ok && (s->has_yaw_lag ? add_number(o, "yaw_lag_ms", s->yaw_lag_ms)
 	                           : cJSON_AddNullToObject(o, "yaw_lag_ms") != NULL);
@@ -33,7 +34,8 @@ static cJSON *run_json(const ebt_eval_run_set *run, const ebt_eval_clip *clips, 
 	bool ok = o != NULL &&
 	          cJSON_AddStringToObject(o, "solver", ebt_eval_arms_name(s->arms, s->config.arm_solver)) &&
 	          cJSON_AddStringToObject(o, "estimator", ebt_estimator_name(s->config.forward)) &&
-	          cJSON_AddBoolToObject(o, "oracle", s->oracle);
+	          cJSON_AddBoolToObject(o, "oracle", s->oracle) &&
+	          cJSON_AddBoolToObject(o, "true_torso", s->true_torso);
 	cJSON *overall = ok ? cJSON_AddObjectToObject(o, "overall") : NULL;
 	ok = ok && overall != NULL && add_summary(overall, &run->overall);
 	cJSON *list = ok ? cJSON_AddArrayToObject(o, "clips") : NULL;

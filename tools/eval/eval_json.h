@@ -1,7 +1,7 @@
 /* embody-eval's --json output (cJSON): one run is
- * {"solver", "estimator", "oracle", "overall": {"elbow_cm": {"mean", "median",
- *  "p95", "max", "count"}, ..., "reachable_share", "jitter", "lag_ms",
- *  "yaw_lag_ms"}, "clips": [{"clip", "frames", "calibrated", "body": {...},
+ * {"solver", "estimator", "oracle", "true_torso", "overall": {"elbow_cm":
+ *  {"mean", "median", "p95", "max", "count"}, ..., "reachable_share",
+ *  "wrist_within_5mm_share", "jitter", "lag_ms", "yaw_lag_ms"}, "clips": [{"clip", "frames", "calibrated", "body": {...},
  *  the same measures}]}; several runs are {"runs": [run, ...]}. */
 #ifndef EMBODY_EVAL_JSON_H
 #define EMBODY_EVAL_JSON_H

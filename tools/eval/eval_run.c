@@ -10,6 +10,7 @@
 #include "eval_baseline.h"
 #include "eval_oracle.h"
 #include "joint_limits.h"
+#include "pole.h"
 #include "pose.h"
 #include "skeleton.h"
 #include "solver_options.h"
@@ -71,6 +72,7 @@ typedef struct run_state {
 	const ebt_eval_setup *setup;
 	eb_avatar *avatar;
 	ebt_baseline_ccd ccd[EB_SIDE_COUNT];
+	eb_arm_solver_state arm[EB_SIDE_COUNT]; /* the solver's arms on the true torso */
 	eb_joint_state joints[EB_JOINT_COUNT];
 	vec3 wrist_goal[EB_SIDE_COUNT];
 	float upper_length, lower_length;
@@ -106,6 +108,61 @@ static void baseline_arms(run_state *r, const eb_input *in, float dt)
 			ebt_baseline_two_bone(&g, &arm);
 		else
 			ebt_baseline_ccd_step(&r->ccd[s], &g, &params, dt, &arm);
+		glm_quat_copy(arm.upper, r->joints[jt[0]].pose.orientation);
+		glm_quat_copy(arm.lower, r->joints[jt[1]].pose.orientation);
+		glm_quat_copy(arm.hand, r->joints[jt[2]].pose.orientation);
+		glm_vec3_copy(arm.elbow, r->joints[jt[1]].pose.position);
+		glm_vec3_copy(arm.wrist, r->joints[jt[2]].pose.position);
+	}
+}
+
+/* --true-torso: the avatar's torso joints become the true ones. */
+static void take_true_torso(run_state *r, const ebt_frame *f)
+{
+	static const eb_joint torso[] = {EB_JOINT_ROOT, EB_JOINT_HIPS, EB_JOINT_SPINE, EB_JOINT_CHEST,
+	                                 EB_JOINT_NECK, EB_JOINT_HEAD, EB_JOINT_LEFT_CLAVICLE,
+	                                 EB_JOINT_RIGHT_CLAVICLE};
+	for (size_t i = 0; i < sizeof(torso) / sizeof(torso[0]); i++)
+		r->joints[torso[i]].pose = f->truth[torso[i]];
+	for (int s = 0; s < EB_SIDE_COUNT; s++)
+		glm_vec3_copy((float *)f->truth[arm_joints[s][0]].position,
+		              r->joints[arm_joints[s][0]].pose.position);
+}
+
+/* The avatar's own arm solving (solver/avatar.c, solve_arm) from the joints
+ * in r->joints: the same goal, poles and dispatcher, tracked arms only. */
+static void solver_arms(run_state *r, const eb_input *in, float dt)
+{
+	const eb_config *config = &r->setup->config;
+	const eb_joint_state *chest = &r->joints[EB_JOINT_CHEST];
+	const eb_skeleton *sk = eb_avatar_skeleton(r->avatar);
+	eb_pole_frame frame;
+	glm_vec3_copy((float *)chest->pose.position, frame.chest);
+	eb_quat_yaw(ebt_eval_yaw(chest->pose.orientation), frame.body);
+	frame.shoulder_half_width = fabsf(sk->rest_local[EB_JOINT_RIGHT_UPPER_ARM].position[0]);
+	frame.arm_length = r->upper_length + r->lower_length;
+	const eb_arm_params params = {
+		.max_iterations = config->ik_max_iterations,
+		.tolerance = config->ik_tolerance,
+		.ccd_damping_seconds = config->ccd_damping_seconds,
+		.blend_seconds = config->solver_blend_seconds,
+	};
+	for (int s = 0; s < EB_SIDE_COUNT; s++) {
+		const eb_joint *jt = arm_joints[s];
+		eb_pose wrist;
+		eb_pose_compose(&in->grip[s], &config->grip_to_wrist[s], &wrist);
+		eb_arm_goal g;
+		g.side = (eb_side)s;
+		glm_vec3_copy(r->joints[jt[0]].pose.position, g.shoulder);
+		glm_quat_copy((float *)chest->pose.orientation, g.torso);
+		glm_vec3_copy(wrist.position, g.wrist);
+		glm_quat_copy(wrist.orientation, g.hand);
+		g.upper_length = r->upper_length;
+		g.lower_length = r->lower_length;
+		glm_vec3_copy(g.shoulder, frame.shoulder);
+		eb_pole_target((eb_side)s, &frame, g.wrist, g.pole, NULL);
+		eb_arm_pose arm;
+		eb_arm_solver_step(&r->arm[s], config->arm_solver, &g, &params, dt, &arm);
 		glm_quat_copy(arm.upper, r->joints[jt[0]].pose.orientation);
 		glm_quat_copy(arm.lower, r->joints[jt[1]].pose.orientation);
 		glm_quat_copy(arm.hand, r->joints[jt[2]].pose.orientation);
@@ -209,6 +266,10 @@ static void summarise(ebt_eval_result *out, float *scratch)
 	}
 	reachable = out->summary.stats[EBT_EVAL_WRIST].count;
 	out->summary.reachable_share = out->frames > 0 ? (double)reachable / (2.0 * out->frames) : 0.0;
+	out->within_5mm = 0;
+	for (size_t i = 0; i < 2 * out->frames; i++)
+		out->within_5mm += out->error[EBT_EVAL_WRIST][i] <= 5.0f; /* false for NaN */
+	out->summary.wrist_within_5mm = reachable > 0 ? (double)out->within_5mm / (double)reachable : 0.0;
 }
 
 bool ebt_eval_run(const ebt_eval_clip *clip, const ebt_eval_setup *setup, ebt_eval_result *out,
@@ -234,8 +295,10 @@ bool ebt_eval_run(const ebt_eval_clip *clip, const ebt_eval_setup *setup, ebt_ev
 		ebt_eval_result_fini(out);
 		return false;
 	}
-	for (int s = 0; s < EB_SIDE_COUNT; s++)
+	for (int s = 0; s < EB_SIDE_COUNT; s++) {
 		ebt_baseline_ccd_init(&r.ccd[s]);
+		eb_arm_solver_init(&r.arm[s]);
+	}
 
 	for (size_t i = 0; i < trace->frame_count; i++) {
 		const ebt_frame *f = &trace->frames[i];
@@ -254,8 +317,12 @@ bool ebt_eval_run(const ebt_eval_clip *clip, const ebt_eval_setup *setup, ebt_ev
 			eb_pose_compose(&in.grip[s], &config.grip_to_wrist[s], &wrist);
 			glm_vec3_copy(wrist.position, r.wrist_goal[s]);
 		}
+		if (setup->true_torso)
+			take_true_torso(&r, f);
 		if (setup->arms != EBT_EVAL_ARMS_SOLVER)
 			baseline_arms(&r, &in, dt);
+		else if (setup->true_torso)
+			solver_arms(&r, &in, dt);
 		if (i < clip->first_motion)
 			continue;
 		size_t k = i - clip->first_motion;
@@ -346,6 +413,11 @@ bool ebt_eval_pool(const ebt_eval_result *results, size_t count, ebt_eval_summar
 	out->has_yaw_lag = yaw_w > 0.0;
 	out->yaw_lag_ms = out->has_yaw_lag ? yaw_lag / yaw_w : 0.0;
 	out->reachable_share = frames > 0 ? (double)out->stats[EBT_EVAL_WRIST].count / (2.0 * frames) : 0.0;
+	size_t within = 0;
+	for (size_t c = 0; c < count; c++)
+		within += results[c].within_5mm;
+	out->wrist_within_5mm =
+		out->stats[EBT_EVAL_WRIST].count > 0 ? (double)within / (double)out->stats[EBT_EVAL_WRIST].count : 0.0;
 	return true;
 }
 

@@ -26,7 +26,11 @@ const char *ebt_eval_arms_name(ebt_eval_arm_method method, eb_arm_solver_kind ki
 typedef struct ebt_eval_setup {
 	ebt_eval_arm_method arms;
 	eb_config config;  /* arm_solver and forward chosen; everything else as the layer's default */
-	bool oracle;       /* eval_oracle.h instead of calibration */
+	bool oracle;       /* eval_oracle.h: calibration, then the true arm lengths */
+	bool true_torso;   /* diagnostic: the arms hang from the true torso (hips to head,
+	                      clavicles, shoulder joints and chest orientation from the
+	                      motion capture) instead of the avatar's, so that what remains
+	                      is the arm solving's own error */
 } ebt_eval_setup;
 
 typedef enum ebt_eval_metric {
@@ -49,6 +53,7 @@ int ebt_eval_metric_per_frame(ebt_eval_metric metric);
 typedef struct ebt_eval_summary {
 	ebt_eval_stats stats[EBT_EVAL_METRIC_COUNT];
 	double reachable_share; /* of arm samples whose wrist target is reachable */
+	double wrist_within_5mm;/* of the reachable samples, the share within 5 mm */
 	double jitter;          /* mean elbow jerk over the truth's */
 	double lag_ms;          /* arm delay (elbows and wrists) by cross-correlation */
 	double yaw_lag_ms;      /* chest heading delay */
@@ -64,6 +69,7 @@ typedef struct ebt_eval_result {
 	float *estimate_yaw, *truth_yaw;      /* frames chest headings, radians (ebt_eval_yaw) */
 	ebt_eval_summary summary;
 	double jerk_estimate, jerk_truth;     /* mean elbow jerk, m/s^3 */
+	size_t within_5mm;                    /* reachable wrist samples within 5 mm */
 	bool calibrated;                      /* calibration completed */
 	eb_calibration_reason calibration_reason; /* why the last attempt failed, if it did */
 	eb_body body;                         /* body in force at the end */
