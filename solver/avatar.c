@@ -265,6 +265,7 @@ eb_avatar_step(eb_avatar *avatar, const eb_input *input, float dt)
 		a->body_yaw = yaw;
 
 	eb_pose P[EB_JOINT_COUNT];
+	memset(P, 0, sizeof(P)); /* no stack bytes in the published structs' padding */
 	eb_body_place(&a->skeleton, &a->P_stage_head, a->body_yaw, a->config.body_back_shift, P);
 	for (int side = 0; side < EB_SIDE_COUNT; side++)
 		solve_arm(a, (eb_side)side, &P_stage_wrist[side], in.grip_valid[side], dt, P);

@@ -6,7 +6,7 @@ assert(cmocka_dep.found(), 'the tests need libcmocka-dev (tests/run installs it)
 foreach t : ['skeleton', 'parts', 'avatar']
   test('solver_' + t,
     executable('test_solver_' + t, 'solver/test_' + t + '.c',
-      dependencies: [solver_dep, embody_motion_dep, cmocka_dep]),
+      dependencies: [solver_dep, embody_motion_dep, cmocka_dep, threads_dep]),
     suite: 'solver', timeout: 120)
 endforeach
 test('solver_step_allocations',

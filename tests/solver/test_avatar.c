@@ -2,6 +2,7 @@
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 
@@ -776,6 +777,60 @@ test_two_avatars_do_not_interfere(void **state)
 	eb_avatar_destroy(b);
 }
 
+typedef struct thread_run {
+	eb_avatar *avatar;
+	double offset;
+	eb_joint_state last[EB_JOINT_COUNT];
+} thread_run;
+
+static void *
+run_motion(void *arg)
+{
+	thread_run *r = arg;
+	eb_config c;
+	eb_config_init_default(&c);
+	for (int f = 0; f < 90 * 20; f++) {
+		eb_input in;
+		ebt_scripted_motion(f / 90.0 + r->offset, NULL, &c, &in);
+		eb_avatar_step(r->avatar, &in, 1.0f / 90.0f);
+	}
+	memcpy(r->last, eb_avatar_joints(r->avatar), sizeof(r->last));
+	return NULL;
+}
+
+/* Two avatars stepped at the same time on two threads end exactly where each
+ * ends when run alone: the step has no shared state. */
+static void
+test_two_avatars_on_two_threads(void **state)
+{
+	(void)state;
+	thread_run alone[2], together[2];
+	for (int i = 0; i < 2; i++) {
+		alone[i].avatar = eb_avatar_create(NULL, NULL);
+		alone[i].offset = 7.0 * i;
+		run_motion(&alone[i]);
+		together[i].avatar = eb_avatar_create(NULL, NULL);
+		together[i].offset = 7.0 * i;
+	}
+	pthread_t threads[2];
+	for (int i = 0; i < 2; i++)
+		assert_int_equal(pthread_create(&threads[i], NULL, run_motion, &together[i]), 0);
+	for (int i = 0; i < 2; i++)
+		assert_int_equal(pthread_join(threads[i], NULL), 0);
+	for (int i = 0; i < 2; i++) {
+		for (int j = 0; j < EB_JOINT_COUNT; j++) {
+			assert_memory_equal(alone[i].last[j].pose.position, together[i].last[j].pose.position, sizeof(vec3));
+			assert_memory_equal(alone[i].last[j].pose.orientation, together[i].last[j].pose.orientation,
+			                    sizeof(versor));
+			assert_int_equal(alone[i].last[j].flags, together[i].last[j].flags);
+		}
+		eb_avatar_destroy(alone[i].avatar);
+		eb_avatar_destroy(together[i].avatar);
+	}
+	assert_true(tu_distance(alone[0].last[EB_JOINT_RIGHT_HAND].pose.position,
+	                        alone[1].last[EB_JOINT_RIGHT_HAND].pose.position) > 0.01f);
+}
+
 static void
 test_body_override_wins_and_counts_skeleton_changes(void **state)
 {
@@ -926,6 +981,7 @@ main(void)
 		cmocka_unit_test(test_flags_before_any_head),
 		cmocka_unit_test(test_lost_arm_holds_then_relaxes_to_rest),
 		cmocka_unit_test(test_two_avatars_do_not_interfere),
+		cmocka_unit_test(test_two_avatars_on_two_threads),
 		cmocka_unit_test(test_body_override_wins_and_counts_skeleton_changes),
 		cmocka_unit_test(test_calibration_through_the_avatar),
 	};
