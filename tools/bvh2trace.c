@@ -2,7 +2,7 @@
  *   bvh2trace IN.bvh -o OUT.json [--rate HZ] [--units auto|m|cm|mm|in|cmu]
  *             [--scale METRES_PER_UNIT] [--map FILE.json] [--start S] [--duration S]
  *             [--decimals N] [--no-calibration] [--source TEXT] [--licence TEXT]
- *             [--description TEXT] */
+ *             [--description TEXT] [--verbose] */
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -19,7 +19,8 @@ static void usage(FILE *out)
 	fputs("usage: bvh2trace IN.bvh -o OUT.json [--rate HZ] [--units auto|m|cm|mm|in|cmu]\n"
 	      "                 [--scale METRES_PER_UNIT] [--map FILE.json] [--start S]\n"
 	      "                 [--duration S] [--decimals N] [--no-calibration]\n"
-	      "                 [--source TEXT] [--licence TEXT] [--description TEXT]\n",
+	      "                 [--source TEXT] [--licence TEXT] [--description TEXT]\n"
+	      "                 [--verbose]\n",
 	      out);
 }
 
@@ -50,6 +51,7 @@ static bool takes_a_value(const char *option)
 int main(int argc, char **argv)
 {
 	const char *in = NULL, *out = NULL, *map = NULL;
+	bool verbose = false;
 	bvh_convert_options options;
 	bvh_convert_options_init_default(&options);
 	for (int i = 1; i < argc; i++) {
@@ -62,6 +64,9 @@ int main(int argc, char **argv)
 			return 0;
 		} else if (strcmp(a, "--no-calibration") == 0) {
 			options.calibration = false;
+			takes_value = false;
+		} else if (strcmp(a, "-v") == 0 || strcmp(a, "--verbose") == 0) {
+			verbose = true;
 			takes_value = false;
 		} else if (a[0] == '-' && !takes_a_value(a)) {
 			fprintf(stderr, "bvh2trace: unknown option %s\n", a);
@@ -158,6 +163,17 @@ int main(int argc, char **argv)
 		        info.arm_span, info.height, info.reference_is_rest ? "rest pose" : "first frame",
 		        trace.frame_count, options.rate, info.motion_start, info.clip_duration,
 		        info.clip_start, out);
+	}
+	if (ok && verbose) {
+		fprintf(stderr, "  %-16s (the floor under the hips)\n", eb_joint_name(EB_JOINT_ROOT));
+		for (int j = EB_JOINT_HIPS; j < EB_JOINT_COUNT; j++) {
+			int b = info.mapping.joint[j];
+			if (b < 0)
+				fprintf(stderr, "  %-16s (none in the file)\n", eb_joint_name((eb_joint)j));
+			else
+				fprintf(stderr, "  %-16s %-24s %.3f m to its child in the T-pose\n",
+				        eb_joint_name((eb_joint)j), file.joints[b].name, info.segment_length[j]);
+		}
 	}
 	ebt_trace_fini(&trace);
 	bvh_file_fini(&file);

@@ -31,6 +31,8 @@ good=$corpus/synth_collar_xyz_positions.bvh
 check "converts" 0 "naming collar, up +Y, units m" \
 	"$tool" "$good" -o "$dir/ok.json" --rate 30
 grep -q '"format":"embody-trace"' "$dir/ok.json" || { echo "FAIL converts: no trace written"; failures=$((failures + 1)); }
+check "verbose mapping" 0 "left_lower_arm   LeftElbow  *0.250 m to its child" \
+	"$tool" "$good" -o "$dir/v.json" --verbose
 check "units override" 0 "units cm (0.01 m)" "$tool" "$good" -o "$dir/cm.json" --units cm
 check "scale override" 0 "units given (0.5 m)" "$tool" "$good" -o "$dir/s.json" --scale 0.5
 check "no output named" 2 "usage: bvh2trace" "$tool" "$good"
