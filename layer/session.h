@@ -5,6 +5,7 @@
 #define EBL_SESSION_H
 
 #include <pthread.h>
+#include <stdatomic.h>
 #include <stdbool.h>
 #include <stdint.h>
 
@@ -29,16 +30,17 @@ typedef struct ebl_session {
 	XrReferenceSpaceType stage_type;
 	XrSpace grip_space[EB_SIDE_COUNT];
 
-	bool app_attached;
-	bool own_attached; /* our action set is attached (with the app's or alone) */
-	bool app_synced;   /* the application has called xrSyncActions at least once */
-	bool focused;
+	/* Written by the input hooks, read by whichever thread steps the avatar. */
+	_Atomic bool app_attached;
+	_Atomic bool own_attached; /* our action set is attached (with the app's or alone) */
+	_Atomic bool app_synced;   /* the application has called xrSyncActions at least once */
+	_Atomic bool focused;
 	bool profile_logged;
 	uint64_t frame_count;
 	XrTime predicted_display_time;
 
-	bool button_advance;
-	bool button_cancel;
+	_Atomic bool button_advance;
+	_Atomic bool button_cancel;
 
 	eb_avatar *avatar; /* NULL: avatar inactive */
 	eb_calibration_config calibration; /* the buttons the solver listens to */
