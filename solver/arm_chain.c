@@ -155,6 +155,50 @@ void eb_arm_chain_swivel_to_pole(const eb_arm_goal *goal, eb_arm_chain *chain)
 	glm_quat_normalize_to(turned, chain->upper);
 }
 
+float eb_arm_flexion_for_reach(const eb_arm_goal *goal)
+{
+	float l1 = goal->upper_length, l2 = goal->lower_length;
+	float dist = glm_clamp(glm_vec3_distance((float *)goal->wrist, (float *)goal->shoulder),
+	                       fabsf(l1 - l2), l1 + l2);
+	/* sine from the triangle's area (Heron): exact near full extension */
+	float area4 = sqrtf(fmaxf((l1 + l2 + dist) * (l2 + dist - l1) * (l1 + dist - l2) * (l1 + l2 - dist), 0.0f));
+
+	return eb_limit_elbow(eb_joint_limits_default(),
+	                      atan2f(area4 / (2.0f * l1 * l2), (dist * dist - l1 * l1 - l2 * l2) / (2.0f * l1 * l2)));
+}
+
+bool eb_arm_flexion_needs_restart(float elbow, float fitting)
+{
+	return elbow < 0.75f * fitting - 0.005f || elbow > 1.33f * fitting + 0.02f;
+}
+
+void eb_arm_chain_restart(const eb_arm_goal *goal, float fitting, eb_arm_chain *chain)
+{
+	vec3 elbow, wrist, to_wrist, to_goal, axis;
+	versor turn, turned;
+	float sine;
+
+	if (chain->elbow < 1e-3f) {
+		/* straight: turn the arm about itself so the bend goes toward the pole */
+		chain->elbow = 0.0f;
+		eb_arm_chain_swivel_to_pole(goal, chain);
+	}
+	chain->elbow = fitting;
+	/* point the bent arm's wrist at the goal, then bring the elbow to the pole */
+	eb_arm_chain_positions(goal, chain, elbow, wrist);
+	glm_vec3_sub(wrist, (float *)goal->shoulder, to_wrist);
+	glm_vec3_sub((float *)goal->wrist, (float *)goal->shoulder, to_goal);
+	glm_vec3_cross(to_wrist, to_goal, axis);
+	sine = glm_vec3_norm(axis);
+	if (sine > 1e-12f) {
+		glm_vec3_scale(axis, 1.0f / sine, axis);
+		glm_quatv(turn, atan2f(sine, glm_vec3_dot(to_wrist, to_goal)), axis);
+		glm_quat_mul(turn, chain->upper, turned);
+		glm_quat_normalize_to(turned, chain->upper);
+	}
+	eb_arm_chain_swivel_to_pole(goal, chain);
+}
+
 void eb_arm_chain_rest(eb_arm_chain *out_chain)
 {
 	glm_quat_identity(out_chain->upper);

@@ -43,6 +43,21 @@ void eb_arm_pole_direction(const eb_arm_goal *goal, vec3 u, vec3 hinge_hint, vec
  * the elbow lies on the pole's side in the plane of shoulder, wrist and pole. */
 void eb_arm_chain_swivel_to_pole(const eb_arm_goal *goal, eb_arm_chain *chain);
 
+/* The elbow flexion (within the elbow's limits) that puts the wrist at the
+ * goal's distance from the shoulder. */
+float eb_arm_flexion_for_reach(const eb_arm_goal *goal);
+
+/* Whether an iterative solver starting from flexion `elbow` should restart
+ * from `fitting` instead: more than a quarter less or a third more than it.
+ * From there CCD and FABRIK crawl (near full extension a change of flexion
+ * barely changes the reach, so each iteration gains little; a straight arm
+ * with the goal on its line does not move at all). The iterations then
+ * refine the restarted arm under the joint limits. */
+bool eb_arm_flexion_needs_restart(float elbow, float fitting);
+
+/* Restarts a chain from flexion `fitting`, bent toward the pole. */
+void eb_arm_chain_restart(const eb_arm_goal *goal, float fitting, eb_arm_chain *chain);
+
 /* The rest chain (T-pose arm, slightly bent so iterative solvers can start). */
 void eb_arm_chain_rest(eb_arm_chain *out_chain);
 

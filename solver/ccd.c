@@ -12,9 +12,9 @@
 #include "arm_solver_kinds.h"
 #include "joint_limits.h"
 
-/* Below this flexion a CCD elbow is stuck: with the goal on the arm's line
- * the hinge sees no turn to make. */
-#define EB_CCD_STUCK_ELBOW 0.01f
+/* Below this flexion with the goal inside the reach, the hinge sees the
+ * goal straight ahead and makes no turn. */
+#define EB_CCD_STRAIGHT 0.01f
 
 typedef struct ccd_arm {
 	eb_arm_chain chain;
@@ -139,15 +139,6 @@ static void limit_shoulder(const eb_arm_goal *goal, const eb_joint_limits *limit
 		sync(goal, arm);
 }
 
-/* The flexion that would put the wrist at the goal's distance. */
-static float flexion_for_reach(const eb_arm_goal *goal, float dist)
-{
-	float l1 = goal->upper_length, l2 = goal->lower_length;
-	float c = (dist * dist - l1 * l1 - l2 * l2) / (2.0f * l1 * l2);
-
-	return acosf(glm_clamp(c, -1.0f, 1.0f));
-}
-
 int eb_ccd_solve(const eb_arm_goal *goal, const eb_arm_params *params, const eb_arm_chain *warm,
                  const eb_arm_chain *shown, float dt, eb_arm_chain *out_solution,
                  eb_arm_chain *out_shown)
@@ -155,7 +146,7 @@ int eb_ccd_solve(const eb_arm_goal *goal, const eb_arm_params *params, const eb_
 	const eb_joint_limits *limits = eb_joint_limits_default();
 	float dist = glm_vec3_distance((float *)goal->wrist, (float *)goal->shoulder);
 	float tolerance2 = params->tolerance * params->tolerance;
-	float unstick = eb_limit_elbow(limits, flexion_for_reach(goal, dist));
+	float fitting = eb_arm_flexion_for_reach(goal);
 	ccd_arm arm;
 	int iterations = 0;
 
@@ -178,11 +169,14 @@ int eb_ccd_solve(const eb_arm_goal *goal, const eb_arm_params *params, const eb_
 
 	while (dist < goal->upper_length + goal->lower_length && iterations < params->max_iterations &&
 	       glm_vec3_distance2(arm.wrist, (float *)goal->wrist) > tolerance2) {
-		iterations++;
-		if (arm.chain.elbow < EB_CCD_STUCK_ELBOW && unstick > EB_CCD_STUCK_ELBOW) {
-			/* restart from a bend that fits the goal's distance, toward the pole */
-			swivel(goal, &arm);
-			arm.chain.elbow = unstick;
+		bool first = iterations++ == 0;
+
+		if ((first && eb_arm_flexion_needs_restart(arm.chain.elbow, fitting)) ||
+		    (arm.chain.elbow < EB_CCD_STRAIGHT && fitting > EB_CCD_STRAIGHT)) {
+			/* CCD crawls from here, or (straight, the goal on the arm's line)
+			 * does not move at all: start from the bend that fits the goal's
+			 * distance, toward the pole (see arm_chain.h) */
+			eb_arm_chain_restart(goal, fitting, &arm.chain);
 			sync(goal, &arm);
 		} else {
 			rotate_elbow(goal, limits, &arm);

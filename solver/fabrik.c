@@ -18,10 +18,6 @@
  * (the wrist then moves by at most lower_length times this). */
 #define EB_FABRIK_STRAIGHT 1e-4f
 
-/* An elbow closer than this share of the upper arm to the shoulder-goal line
- * is moved this share toward the pole before the passes. */
-#define EB_FABRIK_ON_LINE 1e-3f
-#define EB_FABRIK_NUDGE 0.1f
 
 static void place_at_distance(vec3 from, vec3 toward, float length, vec3 hint, vec3 out)
 {
@@ -98,7 +94,9 @@ int eb_fabrik_solve(const eb_arm_goal *goal, const eb_arm_params *params, const 
 	float l1 = goal->upper_length, l2 = goal->lower_length;
 	eb_arm_chain chain;
 	float tolerance2 = params->tolerance * params->tolerance;
-	vec3 elbow, wrist, hint, axis, back, to_goal, off_line, n;
+	float dist = glm_vec3_distance((float *)goal->wrist, (float *)goal->shoulder);
+	float fitting = eb_arm_flexion_for_reach(goal);
+	vec3 elbow, wrist, hint, axis, back;
 	int iterations = 0;
 
 	if (warm)
@@ -106,7 +104,7 @@ int eb_fabrik_solve(const eb_arm_goal *goal, const eb_arm_params *params, const 
 	else
 		eb_arm_chain_to_stage(goal, &(eb_arm_chain){GLM_QUAT_IDENTITY_INIT, 0.2f}, &chain);
 
-	if (glm_vec3_distance((float *)goal->wrist, (float *)goal->shoulder) >= l1 + l2) {
+	if (dist >= l1 + l2) {
 		/* out of reach: the passes converge to the straight arm; build it directly */
 		eb_arm_chain_hinge(goal->side, &chain, hint);
 		glm_vec3_sub((float *)goal->wrist, (float *)goal->shoulder, axis);
@@ -119,26 +117,22 @@ int eb_fabrik_solve(const eb_arm_goal *goal, const eb_arm_params *params, const 
 		return 1;
 	}
 
-	glm_vec3_sub((float *)goal->wrist, (float *)goal->shoulder, to_goal);
-	glm_vec3_normalize(to_goal);
 	eb_arm_chain_positions(goal, &chain, elbow, wrist);
 	while (iterations < params->max_iterations) {
 		if (glm_vec3_distance2(wrist, (float *)goal->wrist) <= tolerance2 && iterations > 0)
 			break;
-		iterations++;
+		if (iterations++ == 0 && eb_arm_flexion_needs_restart(chain.elbow, fitting)) {
+			/* the passes crawl from here, or never leave the shoulder-goal
+			 * line (see arm_chain.h): start from the bend that fits the
+			 * goal's distance, toward the pole */
+			eb_arm_chain_restart(goal, fitting, &chain);
+			eb_arm_chain_positions(goal, &chain, elbow, wrist);
+		}
 		eb_arm_chain_hinge(goal->side, &chain, hint);
 		glm_vec3_sub(wrist, (float *)goal->shoulder, axis);
 		if (glm_vec3_norm2(axis) > 1e-12f) {
 			glm_vec3_normalize(axis);
 			swivel_point((float *)goal->shoulder, axis, (float *)goal->pole, elbow);
-		}
-		/* an elbow on the shoulder-goal line stays there under both passes
-		 * (the collinear case): start it bending toward the pole */
-		glm_vec3_sub(elbow, (float *)goal->shoulder, off_line);
-		glm_vec3_muladds(to_goal, -glm_vec3_dot(off_line, to_goal), off_line);
-		if (glm_vec3_norm2(off_line) < EB_FABRIK_ON_LINE * EB_FABRIK_ON_LINE * l1 * l1) {
-			eb_arm_pole_direction(goal, to_goal, hint, n);
-			glm_vec3_muladds(n, EB_FABRIK_NUDGE * l1, elbow);
 		}
 		/* backward: from the goal to the shoulder */
 		glm_vec3_sub(elbow, (float *)goal->wrist, back);

@@ -10,6 +10,7 @@
 #include <cmocka.h>
 #include <cglm/cglm.h>
 
+#include "arm_twist.h"
 #include "ik_helpers.h"
 
 static const char *kind_name(eb_arm_solver_kind kind)
@@ -150,7 +151,7 @@ static void test_tracks_moving_goal(void **state)
 	} else {
 		/* CCD creeps near full extension: at 12 iterations it lags there */
 		assert_true(within >= frames * 85 / 100);
-		assert_true(p99 < 8e-3f);
+		assert_true(p99 < 6e-3f);
 	}
 	assert_true(worst < 0.03f);
 }
@@ -344,6 +345,97 @@ static void test_ccd_damping_is_frame_rate_independent(void **unused)
 	assert_true(crisp < 1e-3f);
 }
 
+/* A straight arm's roll about itself is set by the pole, as the two-bone
+ * solver sets it, not by rounding noise in the bend. */
+static void test_straight_arm_roll_follows_pole(void **state)
+{
+	eb_arm_solver_kind kind = *(eb_arm_solver_kind *)*state;
+	eb_arm_params params = ik_params();
+	ik_rng rng = {1999};
+	float worst = 0.0f;
+
+	for (int i = 0; i < 2000; i++) {
+		eb_arm_solver_state arm, reference;
+		eb_arm_goal goal;
+		eb_arm_pose pose, expected;
+		vec3 dir;
+		versor inv, d;
+
+		eb_arm_solver_init(&arm);
+		eb_arm_solver_init(&reference);
+		ik_goal_init(i & 1, &goal);
+		ik_random_unit(&rng, dir);
+		dir[0] = fabsf(dir[0]) * eb_arm_side_sign(i & 1);
+		dir[2] = -fabsf(dir[2]);
+		glm_vec3_copy(goal.shoulder, goal.wrist);
+		glm_vec3_muladds(dir, ik_uniform(&rng, 1.0001f, 1.1f) * (IK_UPPER + IK_LOWER), goal.wrist);
+		glm_vec3_copy(goal.shoulder, goal.pole);
+		goal.pole[1] -= 0.5f;
+		goal.pole[2] += 0.2f;
+		for (int f = 0; f < 3; f++) {
+			eb_arm_solver_step(&arm, kind, &goal, &params, 1.0f / 90.0f, &pose);
+			eb_arm_solver_step(&reference, EB_ARM_SOLVER_TWO_BONE, &goal, &params, 1.0f / 90.0f, &expected);
+		}
+		glm_quat_conjugate(expected.upper, inv);
+		glm_quat_mul(inv, pose.upper, d);
+		worst = fmaxf(worst, 2.0f * asinf(fminf(1.0f, glm_quat_imaglen(d))));
+	}
+	printf("%s: straight arms out of reach: upper arm within %.3f deg of the two-bone arm\n",
+	       kind_name(kind), glm_deg(worst));
+	assert_true(worst < glm_rad(1.0f));
+}
+
+/* A hand moving steadily in and out of reach (up to 1.4 cm per frame): the
+ * wrist keeps up without jumps and the upper arm never rolls suddenly about
+ * itself. (The elbow does swing fast as the arm leaves full extension: exact
+ * reach makes it move like the square root of the distance from full reach.) */
+static void test_motion_through_full_extension_is_smooth(void **unused)
+{
+	(void)unused;
+	for (int kind = 0; kind < EB_ARM_SOLVER_COUNT; kind++) {
+		eb_arm_params params = ik_params();
+		eb_arm_solver_state arm;
+		eb_arm_pose pose, prev = {0};
+		vec3 prev_goal = {0}, axis;
+		float worst_excess = 0.0f, worst_roll = 0.0f;
+
+		eb_arm_rest_axis(EB_SIDE_RIGHT, axis);
+		eb_arm_solver_init(&arm);
+		for (int f = 0; f < 600; f++) {
+			eb_arm_goal goal;
+			float reach = (IK_UPPER + IK_LOWER) * (1.0f + 0.15f * sinf(f * 0.05f));
+			float yaw = 0.6f * sinf(f * 0.013f), pitch = -0.3f + 0.4f * sinf(f * 0.021f);
+			vec3 dir = {cosf(pitch) * cosf(yaw), sinf(pitch), -cosf(pitch) * sinf(yaw) - 0.3f};
+
+			ik_goal_init(EB_SIDE_RIGHT, &goal);
+			glm_vec3_normalize(dir);
+			glm_vec3_copy(goal.shoulder, goal.wrist);
+			glm_vec3_muladds(dir, reach, goal.wrist);
+			eb_arm_solver_step(&arm, kind, &goal, &params, 1.0f / 90.0f, &pose);
+			if (f > 0) {
+				versor inv, d, swing, twist;
+				float goal_move = glm_vec3_distance(goal.wrist, prev_goal);
+
+				worst_excess = fmaxf(worst_excess,
+				                     glm_vec3_distance(pose.wrist, prev.wrist) - goal_move);
+				/* the turn between frames, in the bone's frame: its part about the bone */
+				glm_quat_conjugate(prev.upper, inv);
+				glm_quat_mul(inv, pose.upper, d);
+				eb_swing_twist(d, axis, swing, twist);
+				worst_roll = fmaxf(worst_roll, fabsf(eb_twist_angle(twist, axis)));
+			}
+			prev = pose;
+			glm_vec3_copy(goal.wrist, prev_goal);
+		}
+		printf("kind %d: in and out of reach at up to 1.4 cm/frame: wrist moves at most %.2f mm more "
+		       "than the goal per frame, upper arm rolls at most %.2f deg per frame\n", kind,
+		       worst_excess * 1e3, glm_deg(worst_roll));
+		/* CCD lags a few mm near full extension at 12 iterations and catches up */
+		assert_true(worst_excess < (kind == EB_ARM_SOLVER_CCD ? 0.005f : 0.002f));
+		assert_true(worst_roll < glm_rad(2.0f));
+	}
+}
+
 int main(void)
 {
 	static eb_arm_solver_kind ccd = EB_ARM_SOLVER_CCD, fabrik = EB_ARM_SOLVER_FABRIK;
@@ -356,6 +448,8 @@ int main(void)
 		BOTH(test_limits_hold_for_any_goal),
 		BOTH(test_hand_follows_goal),
 		BOTH(test_degenerate_goals_are_safe),
+		BOTH(test_straight_arm_roll_follows_pole),
+		cmocka_unit_test(test_motion_through_full_extension_is_smooth),
 		cmocka_unit_test(test_ccd_damping_is_frame_rate_independent),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
