@@ -33,7 +33,12 @@ static char trace_path[600];
 
 /* The synthetic user: 1.85 m tall, 1.90 m arm span; idles with swaying arms,
  * presses A at 1.0 s, takes a T-pose from 2.0 s, presses A at 2.5 s (capture),
- * presses A at 4.0 s (back to idle), idles again from 5.0 s. */
+ * presses A at 4.0 s (back to idle), idles again from 5.0 s; the left
+ * controller loses tracking over 5.5-6.0 s, the headset over 6.3-6.5 s. */
+#define LEFT_LOST_FROM 5.5
+#define LEFT_LOST_UNTIL 6.0
+#define HEAD_LOST_FROM 6.3
+#define HEAD_LOST_UNTIL 6.5
 static const eb_body user_body = {.height = 1.85f, .arm_span = 1.90f};
 static eb_pose tpose_view, tpose_grip[EB_SIDE_COUNT];
 
@@ -87,12 +92,13 @@ static void write_trace(void)
 		ebt_frame frame;
 		ebt_frame_init(&frame);
 		frame.time = t;
-		frame.head.valid = true;
+		frame.head.valid = !(t >= HEAD_LOST_FROM && t < HEAD_LOST_UNTIL);
 		frame.head.pose = tpose_view;
 		bool tpose = t >= 2.0 && t < 5.0;
 		for (int side = 0; side < EB_SIDE_COUNT; side++) {
 			ebt_hand *hand = &frame.hands[side];
-			hand->grip.valid = hand->aim.valid = true;
+			hand->grip.valid = hand->aim.valid =
+				!(side == EB_SIDE_LEFT && t >= LEFT_LOST_FROM && t < LEFT_LOST_UNTIL);
 			if (tpose) {
 				hand->grip.pose = tpose_grip[side];
 			} else {
@@ -608,6 +614,93 @@ static void calibration_follows_the_presses(void **state)
 	unsetenv("EMBODY_REPLAY_CONTROLLER");
 }
 
+/* ---- lost tracking: a lost controller relaxes its arm, a lost headset makes the avatar inactive */
+
+static void lost_tracking_relaxes_or_deactivates(void **state)
+{
+	(void)state;
+	enable_explicit(LAYER);
+	setenv("EMBODY_REPLAY_CONTROLLER", "touch", 1);
+	stack_app app;
+	assert_int_equal(stack_app_open(&app, true, "/interaction_profiles/oculus/touch_controller"), XR_SUCCESS);
+	const XrSpaceLocationFlags tracked = XR_SPACE_LOCATION_POSITION_TRACKED_BIT;
+	const XrSpaceLocationFlags valid = XR_SPACE_LOCATION_POSITION_VALID_BIT | XR_SPACE_LOCATION_ORIENTATION_VALID_BIT;
+	int left_lost = 0, head_lost = 0, normal = 0;
+	XrTime start = 0;
+	for (int frame = 0; frame < (int)(TRACE_SECONDS * TRACE_RATE) && stack_app_frame(&app); frame++) {
+		if (frame == 0)
+			start = app.display_time;
+		double t = (double)(app.display_time - start) * 1e-9;
+		XrAvatarJointLocationEMBODYX joints[XR_AVATAR_JOINT_COUNT_EMBODYX];
+		XrAvatarJointLocationsEMBODYX locations;
+		assert_int_equal(locate(&app, app.stage, app.display_time, joints, &locations), XR_SUCCESS);
+		/* a frame of margin on either side of each gap */
+		if (t > LEFT_LOST_FROM + 0.05 && t < LEFT_LOST_UNTIL - 0.05) {
+			left_lost++;
+			assert_true(locations.isActive);
+			assert_int_equal(joints[EB_JOINT_LEFT_HAND].locationFlags & tracked, 0);
+			assert_int_equal(joints[EB_JOINT_LEFT_HAND].locationFlags & valid, valid);
+			assert_int_equal(joints[EB_JOINT_RIGHT_HAND].locationFlags & tracked, tracked);
+		} else if (t > HEAD_LOST_FROM + 0.05 && t < HEAD_LOST_UNTIL - 0.05) {
+			head_lost++;
+			assert_false(locations.isActive);
+			for (int j = 0; j < XR_AVATAR_JOINT_COUNT_EMBODYX; j++)
+				assert_int_equal(joints[j].locationFlags, 0);
+		} else if (t > 0.1 && t < LEFT_LOST_FROM - 0.05) {
+			normal++;
+			assert_true(locations.isActive);
+			assert_int_equal(joints[EB_JOINT_LEFT_HAND].locationFlags & tracked, tracked);
+		}
+	}
+	print_message("left controller lost in %d frames, headset in %d, normal %d\n", left_lost, head_lost, normal);
+	assert_true(left_lost >= 20 && head_lost >= 5 && normal >= 200);
+	stack_app_close(&app);
+	unsetenv("EMBODY_REPLAY_CONTROLLER");
+}
+
+/* ---- a second session of the same instance starts clean */
+
+static void sessions_come_and_go_in_one_instance(void **state)
+{
+	(void)state;
+	enable_explicit(LAYER);
+	stack_app app;
+	assert_int_equal(stack_app_open(&app, true, "/interaction_profiles/oculus/touch_controller"), XR_SUCCESS);
+	for (int i = 0; i < 5; i++)
+		assert_true(stack_app_frame(&app));
+	XrAvatarTrackerEMBODYX old = app.tracker;
+	xrRequestExitSession(app.session);
+	for (int i = 0; i < 50 && app.running; i++)
+		stack_app_poll(&app);
+	assert_false(app.running);
+	assert_int_equal(xrDestroySession(app.session), XR_SUCCESS);
+	XrAvatarJointLocationEMBODYX joints[XR_AVATAR_JOINT_COUNT_EMBODYX];
+	XrAvatarJointLocationsEMBODYX locations;
+	assert_int_equal(locate(&app, app.stage, app.display_time, joints, &locations), XR_ERROR_HANDLE_INVALID);
+
+	XrSessionCreateInfo info = {.type = XR_TYPE_SESSION_CREATE_INFO, .systemId = app.system};
+	assert_int_equal(xrCreateSession(app.instance, &info, &app.session), XR_SUCCESS);
+	XrReferenceSpaceCreateInfo space = {.type = XR_TYPE_REFERENCE_SPACE_CREATE_INFO,
+	                                    .referenceSpaceType = XR_REFERENCE_SPACE_TYPE_STAGE,
+	                                    .poseInReferenceSpace = {.orientation = {0, 0, 0, 1}}};
+	assert_int_equal(xrCreateReferenceSpace(app.session, &space, &app.stage), XR_SUCCESS);
+	XrAvatarTrackerCreateInfoEMBODYX create = {.type = XR_TYPE_AVATAR_TRACKER_CREATE_INFO_EMBODYX};
+	assert_int_equal(app.create_tracker(app.session, &create, &app.tracker), XR_SUCCESS);
+	assert_ptr_not_equal(app.tracker, old);
+	/* this session never attaches action sets: after a few frames the layer attaches its own alone */
+	for (int i = 0; i < 100 && !app.running; i++)
+		stack_app_poll(&app);
+	assert_true(app.running);
+	app.sync_mode = STACK_SYNC_NEVER;
+	int active = 0;
+	for (int i = 0; i < 40 && stack_app_frame(&app); i++) {
+		assert_int_equal(locate(&app, app.stage, app.display_time, joints, &locations), XR_SUCCESS);
+		active += locations.isActive && (joints[EB_JOINT_RIGHT_HAND].locationFlags & XR_SPACE_LOCATION_POSITION_TRACKED_BIT);
+	}
+	assert_true(active >= 20);
+	stack_app_close(&app);
+}
+
 /* ---- misuse: the specification's errors, nothing written past an array */
 
 static void misuse_gets_the_specified_errors(void **state)
@@ -783,6 +876,8 @@ int main(int argc, char **argv)
 		cmocka_unit_test_teardown(implicit_layer_follows_embody_enable, close_leftovers),
 		cmocka_unit_test_teardown(joints_follow_the_headset_and_controllers, close_leftovers),
 		cmocka_unit_test_teardown(calibration_follows_the_presses, close_leftovers),
+		cmocka_unit_test_teardown(lost_tracking_relaxes_or_deactivates, close_leftovers),
+		cmocka_unit_test_teardown(sessions_come_and_go_in_one_instance, close_leftovers),
 		cmocka_unit_test_teardown(misuse_gets_the_specified_errors, close_leftovers),
 		cmocka_unit_test_teardown(transparent_touch, close_leftovers),
 		cmocka_unit_test_teardown(transparent_index, close_leftovers),
