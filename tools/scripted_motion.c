@@ -34,8 +34,9 @@ static const ebt_key keys[] = {
 	{19.5f, HOLD, 0, -60, 0}, /* looking down */
 	{22.5f, HOLD, 0, -60, 0},
 	{24.0f, HOLD, 0, 0, 0},
-	{26.0f, {{-0.20f, 0.70f, -0.32f}, {0.20f, 0.70f, -0.32f}}, 0, 0, 0.40f}, /* crouching */
-	{28.0f, {{-0.20f, 0.70f, -0.32f}, {0.20f, 0.70f, -0.32f}}, 0, 0, 0.40f},
+	/* crouching with the hands held still in the room (the keys add back the 0.40 m drop) */
+	{26.0f, {{-0.20f, 1.45f, -0.32f}, {0.20f, 1.45f, -0.32f}}, 0, 0, 0.40f},
+	{28.0f, {{-0.20f, 1.45f, -0.32f}, {0.20f, 1.45f, -0.32f}}, 0, 0, 0.40f},
 	{30.0f, HOLD, 0, 0, 0},
 };
 #define KEY_COUNT ((int)(sizeof(keys) / sizeof(keys[0])))
