@@ -106,6 +106,9 @@ test('ik_soak', ik_soak, args: ['1000000'], suite: 'ik-soak', timeout: 900)
 test('replay_trace', executable('test_replay_trace', 'replay/test_trace.c',
     dependencies: [embody_trace_dep, cmocka_dep]),
   suite: 'replay')
+test('replay_trace_tool', executable('test_replay_trace_tool', 'replay/test_trace_tool.c',
+    'replay/make_trace.c', dependencies: [embody_trace_dep, cmocka_dep]),
+  args: [embody_trace_exe], suite: 'replay')
 test('replay_fuzz_trace',
   executable('fuzz_trace', 'replay/fuzz_trace.c', 'replay/fuzz_trace_main.c',
     dependencies: [embody_trace_dep]),

@@ -11,6 +11,9 @@ embody_trace_lib = static_library('embody_trace',
 embody_trace_dep = declare_dependency(link_with: embody_trace_lib,
   include_directories: embody_trace_inc,
   dependencies: [solver_dep, cjson_dep, cglm_dep, m_dep])
+embody_trace_exe = executable('embody-trace', 'trace/embody_trace.c',
+  dependencies: [embody_trace_dep],
+  install: true)
 
 # --- replay runtime [replay area]
 subdir('replay-runtime')
