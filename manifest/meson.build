@@ -3,7 +3,20 @@
 # (XR_API_LAYER_PATH=build/manifest); `meson install` gets ones naming the
 # installed library, in share/openxr/1/api_layers/{explicit,implicit}.d.
 layer_library_name = 'libXrApiLayer_embody.so'
-manifest_installed_library = get_option('prefix') / get_option('libdir') / layer_library_name
+# Installed manifests name the library relative to themselves (the loader
+# resolves such paths from the manifest's folder), so a DESTDIR or relocated
+# install works too; an absolute libdir or datadir falls back to the absolute path.
+manifest_datadir = get_option('datadir')
+manifest_libdir = get_option('libdir')
+if manifest_datadir.startswith('/') or manifest_libdir.startswith('/')
+  manifest_installed_library = get_option('prefix') / manifest_libdir / layer_library_name
+else
+  manifest_up = '../../../../'  # X.d, api_layers, 1, openxr
+  foreach component : manifest_datadir.split('/')
+    manifest_up += '../'
+  endforeach
+  manifest_installed_library = manifest_up + manifest_libdir / layer_library_name
+endif
 manifest_build_library = meson.project_build_root() / 'layer' / layer_library_name
 manifest_api_layers_dir = get_option('datadir') / 'openxr' / '1' / 'api_layers'
 # The loader reads every *.json of XR_API_LAYER_PATH as an explicit manifest, so
