@@ -274,5 +274,6 @@ if is_variable('embody_eval_exe')
       include_directories: include_directories('bvh'),
       dependencies: [embody_eval_dep, cmocka_dep]),
     args: [embody_eval_exe],
+    env: {'LSAN_OPTIONS': 'suppressions=' + meson.current_source_dir() / 'eval' / 'lsan.supp'},
     suite: 'eval')
 endif

@@ -1,7 +1,8 @@
 /* embody-eval on BVH input: the synthetic skeleton of the converter tests in
  * every naming style, units and up axis gives the same scores; the wrist sits
  * on every reachable target; the oracle arms are the true ones; malformed and
- * unmappable files are refused with a message and no numbers.
+ * unmappable files are refused with a message and no numbers; --json and
+ * --plots write what they promise.
  *   test_eval_bvh EMBODY_EVAL_EXECUTABLE */
 #include <math.h>
 #include <setjmp.h>
@@ -15,6 +16,7 @@
 #include <unistd.h>
 
 #include <cmocka.h>
+#include <cjson/cJSON.h>
 
 #include "bvh_synth.h"
 #include "eval_run.h"
@@ -129,8 +131,10 @@ static char *write_temp(const char *text)
 	return path;
 }
 
-/* Runs embody-eval on one file: exit status, and what it printed on stdout and stderr. */
-static int run_exe(const char *path, char *out, size_t out_size, char *err, size_t err_size)
+/* Runs embody-eval (--solver two_bone, then `extra` if not NULL) on one file:
+ * exit status, and what it printed on stdout and stderr. */
+static int run_exe_with(const char *path, const char *const *extra, char *out, size_t out_size,
+                        char *err, size_t err_size)
 {
 	char out_path[] = "/tmp/eval_out_XXXXXX", err_path[] = "/tmp/eval_err_XXXXXX";
 	int fo = mkstemp(out_path), fe = mkstemp(err_path);
@@ -140,7 +144,13 @@ static int run_exe(const char *path, char *out, size_t out_size, char *err, size
 	if (pid == 0) {
 		dup2(fo, 1);
 		dup2(fe, 2);
-		execl(eval_exe, eval_exe, "--solver", "two_bone", path, (char *)NULL);
+		const char *args[16] = {eval_exe, "--solver", "two_bone"};
+		int n = 3;
+		for (; extra != NULL && extra[n - 3] != NULL && n < 14; n++)
+			args[n] = extra[n - 3];
+		args[n++] = path;
+		args[n] = NULL;
+		execv(eval_exe, (char *const *)args);
 		_exit(127);
 	}
 	int status = 0;
@@ -158,6 +168,11 @@ static int run_exe(const char *path, char *out, size_t out_size, char *err, size
 	unlink(out_path);
 	unlink(err_path);
 	return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+static int run_exe(const char *path, char *out, size_t out_size, char *err, size_t err_size)
+{
+	return run_exe_with(path, NULL, out, out_size, err, err_size);
 }
 
 static void expect_refused(const char *text, const char *message)
@@ -228,6 +243,75 @@ static void malformed_and_unmappable_files_are_refused(void **state)
 	assert_non_null(strstr(err, "/nonexistent/clip.bvh"));
 }
 
+static bool is_png(const char *path)
+{
+	unsigned char sig[8] = {0};
+	FILE *f = fopen(path, "rb");
+	if (f == NULL)
+		return false;
+	size_t n = fread(sig, 1, sizeof(sig), f);
+	fclose(f);
+	return n == 8 && memcmp(sig, "\x89PNG\r\n\x1a\n", 8) == 0;
+}
+
+static void json_and_plots_are_written(void **state)
+{
+	(void)state;
+	synth_options o;
+	synth_defaults_long(&o);
+	char *text = synth_bvh(&o);
+	char *path = write_temp(text);
+	free(text);
+	char dir[] = "/tmp/eval_plots_XXXXXX";
+	assert_non_null(mkdtemp(dir));
+	char json_path[128], png[256];
+	snprintf(json_path, sizeof(json_path), "%s/eval.json", dir);
+	const char *extra[] = {"--estimator", "history", "--json", json_path, "--plots", dir, NULL};
+	static char out[1 << 16], err[4096];
+	assert_int_equal(run_exe_with(path, extra, out, sizeof(out), err, sizeof(err)), 0);
+	assert_non_null(strstr(out, "| two_bone / history |"));
+
+	/* one run: the documented object */
+	FILE *f = fopen(json_path, "rb");
+	assert_non_null(f);
+	static char json[1 << 16];
+	size_t n = fread(json, 1, sizeof(json) - 1, f);
+	fclose(f);
+	json[n] = '\0';
+	cJSON *root = cJSON_Parse(json);
+	assert_non_null(root);
+	assert_string_equal(cJSON_GetObjectItem(root, "solver")->valuestring, "two_bone");
+	assert_string_equal(cJSON_GetObjectItem(root, "estimator")->valuestring, "history");
+	const cJSON *overall = cJSON_GetObjectItem(root, "overall");
+	const char *keys[] = {"elbow_cm", "shoulder_cm", "wrist_mm", "yaw_deg", "wrist_angle_deg",
+	                      "chest_cm", "neck_cm"};
+	for (size_t i = 0; i < sizeof(keys) / sizeof(keys[0]); i++) {
+		const cJSON *m = cJSON_GetObjectItem(overall, keys[i]);
+		assert_non_null(m);
+		assert_true(cJSON_IsNumber(cJSON_GetObjectItem(m, "mean")));
+		assert_true(cJSON_IsNumber(cJSON_GetObjectItem(m, "median")));
+		assert_true(cJSON_IsNumber(cJSON_GetObjectItem(m, "p95")));
+	}
+	assert_true(cJSON_IsNumber(cJSON_GetObjectItem(overall, "jitter")));
+	const cJSON *clips = cJSON_GetObjectItem(root, "clips");
+	assert_int_equal(cJSON_GetArraySize(clips), 1);
+	assert_true(cJSON_IsTrue(cJSON_GetObjectItem(cJSON_GetArrayItem(clips, 0), "calibrated")));
+	cJSON_Delete(root);
+
+	const char *base = strrchr(path, '/') + 1;
+	const char *files[] = {"error_distribution", "elbow_over_time_", "worst_"};
+	for (int i = 0; i < 3; i++) {
+		snprintf(png, sizeof(png), "%s/%s%s.png", dir, files[i], i == 0 ? "" : base);
+		if (!is_png(png))
+			fail_msg("no PNG at %s", png);
+		unlink(png);
+	}
+	unlink(json_path);
+	rmdir(dir);
+	unlink(path);
+	free(path);
+}
+
 int main(int argc, char **argv)
 {
 	if (argc != 2) {
@@ -239,6 +323,7 @@ int main(int argc, char **argv)
 		cmocka_unit_test(calibrates_and_reaches),
 		cmocka_unit_test(every_style_scores_the_same),
 		cmocka_unit_test(malformed_and_unmappable_files_are_refused),
+		cmocka_unit_test(json_and_plots_are_written),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
