@@ -87,7 +87,10 @@ static void compare(const char *controller, const char *arguments)
 {
 	static run without, with;
 	run_client(false, controller, arguments, &without);
+	/* the layer at its most talkative still writes nothing to stdout */
+	setenv("EMBODY_LOG", "debug", 1);
 	run_client(true, controller, arguments, &with);
+	unsetenv("EMBODY_LOG");
 	relative_times(&without);
 	relative_times(&with);
 	int live = 0;
