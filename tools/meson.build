@@ -122,3 +122,10 @@ layer_bench_exe = executable('layer-bench',
   include_directories: [include_directories('layer-bench'), include_directories('../layer/include')],
   dependencies: [openxr_loader_dep],
   install: true)
+
+# --- embody-summary: the replay demo's per-second report [lead]
+if cairo_dep.found()
+  embody_summary_exe = executable('embody-summary', 'embody-summary.c',
+    dependencies: [embody_view_dep, solver_dep, cjson_dep, m_dep],
+    install: true)
+endif
