@@ -200,7 +200,7 @@ static void explicit_layer_is_enabled_by_environment(void **state)
 	assert_string_equal(properties.extensionName, XR_EMBODYX_AVATAR_POSE_EXTENSION_NAME);
 	assert_int_equal(properties.extensionVersion, 1);
 
-	stack_app app;
+	stack_app app = {0};
 	assert_int_equal(stack_app_create_instance(&app, true), XR_SUCCESS);
 	PFN_xrVoidFunction locate = NULL;
 	assert_int_equal(xrGetInstanceProcAddr(app.instance, "xrLocateAvatarJointsEMBODYX", &locate), XR_SUCCESS);
@@ -219,7 +219,7 @@ static void layer_is_absent_when_not_enabled(void **state)
 {
 	(void)state;
 	enable_explicit(NULL);
-	stack_app app;
+	stack_app app = {0};
 	assert_int_equal(stack_app_create_instance(&app, true), XR_ERROR_EXTENSION_NOT_PRESENT);
 	assert_int_equal(stack_app_create_instance(&app, false), XR_SUCCESS);
 	PFN_xrVoidFunction locate = NULL;
@@ -246,7 +246,7 @@ static void implicit_layer_follows_embody_enable(void **state)
 
 	unsetenv("EMBODY_ENABLE");
 	assert_false(stack_app_has_layer(LAYER));
-	stack_app app;
+	stack_app app = {0};
 	assert_int_equal(stack_app_create_instance(&app, true), XR_ERROR_EXTENSION_NOT_PRESENT);
 
 	setenv("EMBODY_ENABLE", "1", 1);
@@ -286,7 +286,7 @@ static int record_run(bool layer, const char *profile, int sync_mode, app_sample
 		setenv("EMBODY_REPLAY_CONTROLLER", "simple", 1);
 	else
 		setenv("EMBODY_REPLAY_CONTROLLER", "touch", 1);
-	stack_app app;
+	stack_app app = {0};
 	memset(&app, 0, sizeof(app));
 	/* With the layer the extension is on and the avatar read every frame, so
 	 * that all of the layer's input injection is exercised. */
@@ -429,7 +429,7 @@ static void joints_follow_the_headset_and_controllers(void **state)
 	(void)state;
 	enable_explicit(LAYER);
 	setenv("EMBODY_REPLAY_CONTROLLER", "touch", 1);
-	stack_app app;
+	stack_app app = {0};
 	assert_int_equal(stack_app_open(&app, true, "/interaction_profiles/oculus/touch_controller"), XR_SUCCESS);
 	eb_config config;
 	eb_config_init_default(&config);
@@ -539,7 +539,7 @@ static void calibration_follows_the_presses(void **state)
 	char profile_path[800];
 	snprintf(profile_path, sizeof(profile_path), "%s/state/embody/profile.json", work_dir);
 	unlink(profile_path);
-	stack_app app;
+	stack_app app = {0};
 	assert_int_equal(stack_app_open(&app, true, "/interaction_profiles/oculus/touch_controller"), XR_SUCCESS);
 	float arm_before = upper_arm_length(&app);
 	uint32_t count_before = 0, count_after = 0;
@@ -614,6 +614,32 @@ static void calibration_follows_the_presses(void **state)
 	unsetenv("EMBODY_REPLAY_CONTROLLER");
 }
 
+/* A later suggestion for the same profile replaces the earlier one: ours rides
+ * along with each, so the avatar keeps its input and the app gets its latest bindings. */
+static void later_suggestion_replaces_the_earlier(void **state)
+{
+	(void)state;
+	enable_explicit(LAYER);
+	setenv("EMBODY_REPLAY_CONTROLLER", "touch", 1);
+	stack_app app = {.suggest_twice = true};
+	assert_int_equal(stack_app_open(&app, true, "/interaction_profiles/oculus/touch_controller"), XR_SUCCESS);
+	int tracked = 0, grip_live = 0;
+	for (int frame = 0; frame < 60 && stack_app_frame(&app); frame++) {
+		XrAvatarJointLocationEMBODYX joints[XR_AVATAR_JOINT_COUNT_EMBODYX];
+		XrAvatarJointLocationsEMBODYX locations;
+		assert_int_equal(locate(&app, app.stage, app.display_time, joints, &locations), XR_SUCCESS);
+		tracked += locations.isActive && (joints[EB_JOINT_RIGHT_HAND].locationFlags & XR_SPACE_LOCATION_POSITION_TRACKED_BIT);
+		XrActionStateGetInfo get = {.type = XR_TYPE_ACTION_STATE_GET_INFO, .action = app.grip};
+		XrActionStatePose pose = {.type = XR_TYPE_ACTION_STATE_POSE};
+		assert_int_equal(xrGetActionStatePose(app.session, &get, &pose), XR_SUCCESS);
+		grip_live += pose.isActive; /* bound only by the second suggestion */
+	}
+	assert_true(tracked >= 50);
+	assert_true(grip_live >= 50);
+	stack_app_close(&app);
+	unsetenv("EMBODY_REPLAY_CONTROLLER");
+}
+
 /* ---- lost tracking: a lost controller relaxes its arm, a lost headset makes the avatar inactive */
 
 static void lost_tracking_relaxes_or_deactivates(void **state)
@@ -621,7 +647,7 @@ static void lost_tracking_relaxes_or_deactivates(void **state)
 	(void)state;
 	enable_explicit(LAYER);
 	setenv("EMBODY_REPLAY_CONTROLLER", "touch", 1);
-	stack_app app;
+	stack_app app = {0};
 	assert_int_equal(stack_app_open(&app, true, "/interaction_profiles/oculus/touch_controller"), XR_SUCCESS);
 	const XrSpaceLocationFlags tracked = XR_SPACE_LOCATION_POSITION_TRACKED_BIT;
 	const XrSpaceLocationFlags valid = XR_SPACE_LOCATION_POSITION_VALID_BIT | XR_SPACE_LOCATION_ORIENTATION_VALID_BIT;
@@ -664,7 +690,7 @@ static void sessions_come_and_go_in_one_instance(void **state)
 {
 	(void)state;
 	enable_explicit(LAYER);
-	stack_app app;
+	stack_app app = {0};
 	assert_int_equal(stack_app_open(&app, true, "/interaction_profiles/oculus/touch_controller"), XR_SUCCESS);
 	for (int i = 0; i < 5; i++)
 		assert_true(stack_app_frame(&app));
@@ -707,7 +733,7 @@ static void misuse_gets_the_specified_errors(void **state)
 {
 	(void)state;
 	enable_explicit(LAYER);
-	stack_app app;
+	stack_app app = {0};
 	assert_int_equal(stack_app_open(&app, true, "/interaction_profiles/oculus/touch_controller"), XR_SUCCESS);
 	assert_true(stack_app_frame(&app));
 	XrAvatarJointLocationEMBODYX joints[XR_AVATAR_JOINT_COUNT_EMBODYX + 4];
@@ -799,7 +825,7 @@ static int validation_messages(const char *layers, bool misbehave)
 	setenv("XR_CORE_VALIDATION_FILE_NAME", path, 1);
 	setenv("EMBODY_REPLAY_CONTROLLER", "touch", 1);
 	assert_true(stack_app_has_layer(VALIDATION));
-	stack_app app;
+	stack_app app = {0};
 	assert_int_equal(stack_app_open(&app, true, "/interaction_profiles/oculus/touch_controller"), XR_SUCCESS);
 	int active = 0;
 	for (int frame = 0; frame < 200 && stack_app_frame(&app); frame++) {
@@ -876,6 +902,7 @@ int main(int argc, char **argv)
 		cmocka_unit_test_teardown(implicit_layer_follows_embody_enable, close_leftovers),
 		cmocka_unit_test_teardown(joints_follow_the_headset_and_controllers, close_leftovers),
 		cmocka_unit_test_teardown(calibration_follows_the_presses, close_leftovers),
+		cmocka_unit_test_teardown(later_suggestion_replaces_the_earlier, close_leftovers),
 		cmocka_unit_test_teardown(lost_tracking_relaxes_or_deactivates, close_leftovers),
 		cmocka_unit_test_teardown(sessions_come_and_go_in_one_instance, close_leftovers),
 		cmocka_unit_test_teardown(misuse_gets_the_specified_errors, close_leftovers),

@@ -29,7 +29,7 @@ static double now_us(void)
 static double run(bool layer, int frames)
 {
 	setenv("XR_ENABLE_API_LAYERS", layer ? LAYER : "", 1);
-	stack_app app;
+	stack_app app = {0};
 	if (XR_FAILED(stack_app_open(&app, layer, "/interaction_profiles/oculus/touch_controller"))) {
 		fprintf(stderr, "layer-bench: cannot start a session (%s the layer)\n", layer ? "with" : "without");
 		exit(1);

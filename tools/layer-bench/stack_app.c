@@ -84,7 +84,9 @@ static XrResult create_space(stack_app *app, XrReferenceSpaceType type, XrSpace 
 
 XrResult stack_app_open(stack_app *app, bool extension, const char *profile)
 {
+	bool suggest_twice = app->suggest_twice;
 	CHECK(stack_app_create_instance(app, extension));
+	app->suggest_twice = suggest_twice;
 	XrSystemGetInfo system = {.type = XR_TYPE_SYSTEM_GET_INFO, .formFactor = XR_FORM_FACTOR_HEAD_MOUNTED_DISPLAY};
 	CHECK(xrGetSystem(app->instance, &system, &app->system));
 	XrSessionCreateInfo session = {.type = XR_TYPE_SESSION_CREATE_INFO, .systemId = app->system};
@@ -126,6 +128,12 @@ XrResult stack_app_open(stack_app *app, bool extension, const char *profile)
 			.countSuggestedBindings = simple ? 2 : 4,
 			.suggestedBindings = simple ? bindings + 2 : bindings,
 		};
+		if (app->suggest_twice) {
+			/* a first suggestion with the trigger only, replaced by the full one */
+			XrInteractionProfileSuggestedBinding first = suggested;
+			first.countSuggestedBindings = 1;
+			CHECK(xrSuggestInteractionProfileBindings(app->instance, &first));
+		}
 		CHECK(xrSuggestInteractionProfileBindings(app->instance, &suggested));
 	}
 	XrSessionActionSetsAttachInfo attach = {.type = XR_TYPE_SESSION_ACTION_SETS_ATTACH_INFO,

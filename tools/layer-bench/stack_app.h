@@ -25,6 +25,7 @@ typedef struct stack_app {
 	XrTime display_time;
 	bool running;
 	int sync_mode; /* STACK_SYNC_* */
+	bool suggest_twice; /* set before stack_app_open: suggest the profile twice, the later replacing the earlier */
 
 	bool extension;
 	PFN_xrCreateAvatarTrackerEMBODYX create_tracker;
