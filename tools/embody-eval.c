@@ -175,19 +175,20 @@ static void print_lag(const char *fmt, bool has, double v)
 static void print_overall(const ebt_eval_run_set *runs, int count)
 {
 	printf("| solver / estimator | shoulder cm mean | elbow cm mean | elbow cm median | elbow cm p95 "
-	       "| wrist mm mean (reachable) | wrist mm p95 (reachable) | reachable | wrist mm mean (all) "
-	       "| hand ° mean | yaw ° mean | yaw ° p95 | chest cm mean | neck cm mean | jitter | lag ms "
-	       "| yaw lag ms |\n");
-	printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+	       "| wrist mm mean (reachable) | wrist mm p95 (reachable) | reachable wrists within 5 mm "
+	       "| reachable | wrist mm mean (all) | hand ° mean | yaw ° mean | yaw ° p95 | chest cm mean "
+	       "| neck cm mean | jitter | lag ms | yaw lag ms |\n");
+	printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
 	char label[64];
 	for (int i = 0; i < count; i++) {
 		const ebt_eval_summary *s = &runs[i].overall;
 		const ebt_eval_stats *st = s->stats;
-		printf("| %s | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.1f%% | %.1f | %.1f | %.1f | %.1f "
-		       "| %.2f | %.2f | %.2f |",
+		printf("| %s | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.1f%% | %.1f%% | %.1f | %.1f | %.1f "
+		       "| %.1f | %.2f | %.2f | %.2f |",
 		       setup_label(&runs[i].setup, label, sizeof(label)), st[EBT_EVAL_SHOULDER].mean,
 		       st[EBT_EVAL_ELBOW].mean, st[EBT_EVAL_ELBOW].median, st[EBT_EVAL_ELBOW].p95,
-		       st[EBT_EVAL_WRIST].mean, st[EBT_EVAL_WRIST].p95, 100.0 * s->reachable_share,
+		       st[EBT_EVAL_WRIST].mean, st[EBT_EVAL_WRIST].p95, 100.0 * s->wrist_within_5mm,
+		       100.0 * s->reachable_share,
 		       st[EBT_EVAL_WRIST_ALL].mean, st[EBT_EVAL_WRIST_ANGLE].mean, st[EBT_EVAL_YAW].mean,
 		       st[EBT_EVAL_YAW].p95, st[EBT_EVAL_CHEST].mean, st[EBT_EVAL_NECK].mean, s->jitter);
 		print_lag(" %.0f |", s->has_lag, s->lag_ms);
