@@ -276,14 +276,30 @@ static void print_targets(const ebt_eval_run_set *run)
 	       100.0 * s->wrist_within_5mm, s->stats[EBT_EVAL_WRIST].count, 100.0 * s->reachable_share);
 }
 
-/* Frames with the largest elbow error, at least 0.5 s apart. */
+/* `joint` from `shoulder` in centimetres, in the true chest's heading frame:
+ * out (away from the midline), up, back. */
+static void from_shoulder(const vec3 *p, int side, eb_joint joint, float yaw, char *buf, size_t size)
+{
+	eb_joint shoulder = side ? EB_JOINT_RIGHT_UPPER_ARM : EB_JOINT_LEFT_UPPER_ARM;
+	float dx = p[joint][0] - p[shoulder][0], dy = p[joint][1] - p[shoulder][1];
+	float dz = p[joint][2] - p[shoulder][2];
+	float c = cosf(yaw), s = sinf(yaw);
+	float out = (side ? 1.0f : -1.0f) * (c * dx - s * dz), back = s * dx + c * dz;
+	snprintf(buf, size, "%+.0f, %+.0f, %+.0f", 100.0f * out, 100.0f * dy, 100.0f * back);
+}
+
+/* Frames with the largest elbow error, at least 0.5 s apart, with where the
+ * elbow and wrist were (truth) and where the avatar put the elbow. */
 static void print_worst(const ebt_eval_run_set *run, const ebt_eval_clip *clips, int clip_count)
 {
 	char label[64];
-	printf("Worst elbow frames of %s (clip time = seconds into the BVH motion):\n\n",
+	printf("Worst elbow frames of %s (clip time = seconds into the BVH motion; positions "
+	       "from that skeleton's own shoulder in cm as out, up, back, in the true chest's "
+	       "heading frame):\n\n",
 	       setup_label(&run->setup, label, sizeof(label)));
-	printf("| clip | clip time s | arm | elbow cm | shoulder cm | wrist mm | yaw ° |\n");
-	printf("|---|---|---|---|---|---|---|\n");
+	printf("| clip | clip time s | arm | elbow cm | shoulder cm | wrist mm | yaw ° | true wrist "
+	       "| true elbow | avatar's elbow |\n");
+	printf("|---|---|---|---|---|---|---|---|---|---|\n");
 	for (int c = 0; c < clip_count; c++) {
 		size_t picked[WORST_FRAMES];
 		ebt_eval_worst_frames(&run->results[c], WORST_FRAMES, 0.5, picked);
@@ -292,10 +308,19 @@ static void print_worst(const ebt_eval_run_set *run, const ebt_eval_clip *clips,
 				continue;
 			const ebt_eval_result *r = &run->results[c];
 			size_t i = picked[w], k = i / 2;
-			printf("| %s | %.2f | %s | %.1f | %.1f | %.1f | %.1f |\n", clips[c].name,
-			       (double)k / r->frame_rate, i % 2 ? "right" : "left",
-			       r->error[EBT_EVAL_ELBOW][i], r->error[EBT_EVAL_SHOULDER][i],
-			       r->error[EBT_EVAL_WRIST_ALL][i], r->error[EBT_EVAL_YAW][k]);
+			int side = (int)(i % 2);
+			eb_joint elbow = side ? EB_JOINT_RIGHT_LOWER_ARM : EB_JOINT_LEFT_LOWER_ARM;
+			eb_joint wrist = side ? EB_JOINT_RIGHT_HAND : EB_JOINT_LEFT_HAND;
+			const vec3 *t = (const vec3 *)r->truth + k * EB_JOINT_COUNT;
+			const vec3 *e = (const vec3 *)r->estimate + k * EB_JOINT_COUNT;
+			char tw[48], te[48], ee[48];
+			from_shoulder(t, side, wrist, r->truth_yaw[k], tw, sizeof(tw));
+			from_shoulder(t, side, elbow, r->truth_yaw[k], te, sizeof(te));
+			from_shoulder(e, side, elbow, r->truth_yaw[k], ee, sizeof(ee));
+			printf("| %s | %.2f | %s | %.1f | %.1f | %.1f | %.1f | %s | %s | %s |\n", clips[c].name,
+			       (double)k / r->frame_rate, side ? "right" : "left", r->error[EBT_EVAL_ELBOW][i],
+			       r->error[EBT_EVAL_SHOULDER][i], r->error[EBT_EVAL_WRIST_ALL][i],
+			       r->error[EBT_EVAL_YAW][k], tw, te, ee);
 		}
 	}
 }
