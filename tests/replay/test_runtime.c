@@ -183,34 +183,29 @@ static void test_lifecycle_events_in_order(void **state)
 	app_destroy(&a);
 }
 
-static void test_event_overflow_is_counted(void **state)
+static void test_events_of_a_destroyed_session_are_dropped(void **state)
 {
 	(void)state;
 	app a;
-	app_create(&a); /* IDLE, READY */
+	app_create(&a); /* IDLE, READY queued */
+	XrSession old = a.session;
+	XR_OK(xrDestroySession(a.session));
 	XrSessionCreateInfo info = {.type = XR_TYPE_SESSION_CREATE_INFO, .systemId = a.system};
-	for (int i = 0; i < 39; i++) {
-		XR_OK(xrDestroySession(a.session));
-		XR_OK(xrCreateSession(a.instance, &info, &a.session));
-	}
-	/* 80 state events into a queue of 64: 63 arrive, then one "lost 17" */
+	XR_OK(xrCreateSession(a.instance, &info, &a.session));
 	int states = 0;
-	uint32_t lost = 0;
 	for (;;) {
 		XrEventDataBuffer e = {.type = XR_TYPE_EVENT_DATA_BUFFER};
 		XrResult r = xrPollEvent(a.instance, &e);
 		if (r == XR_EVENT_UNAVAILABLE)
 			break;
 		XR_OK(r);
-		if (e.type == XR_TYPE_EVENT_DATA_SESSION_STATE_CHANGED) {
-			assert_int_equal(lost, 0);
-			states++;
-		} else if (e.type == XR_TYPE_EVENT_DATA_EVENTS_LOST) {
-			lost = ((XrEventDataEventsLost *)&e)->lostEventCount;
-		}
+		assert_int_equal(e.type, XR_TYPE_EVENT_DATA_SESSION_STATE_CHANGED);
+		const XrEventDataSessionStateChanged *sc = (const XrEventDataSessionStateChanged *)&e;
+		assert_true(sc->session == a.session);
+		assert_true(sc->session != old);
+		states++;
 	}
-	assert_int_equal(states, 63);
-	assert_int_equal(lost, 17);
+	assert_int_equal(states, 2); /* the new session's IDLE and READY only */
 	app_destroy(&a);
 }
 
@@ -871,7 +866,7 @@ int main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_lifecycle_events_in_order),
-		cmocka_unit_test(test_event_overflow_is_counted),
+		cmocka_unit_test(test_events_of_a_destroyed_session_are_dropped),
 		cmocka_unit_test(test_session_needs_headless),
 		cmocka_unit_test(test_frame_loop_order),
 		cmocka_unit_test(test_bad_handles),

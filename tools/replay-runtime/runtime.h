@@ -252,6 +252,8 @@ struct ebr_session {
 /* ---- instance helpers (runtime_instance.c) */
 
 void ebr_event_push(ebr_instance *instance, const void *event, size_t size);
+/* Drops the queued events that name this session (it is being destroyed). */
+void ebr_event_forget_session(ebr_instance *instance, XrSession session);
 void ebr_session_set_state(ebr_session *session, XrSessionState state);
 XrTime ebr_now(void);
 /* The two-call idiom: sets *out_count to n; *out_fill true when the caller's

@@ -67,6 +67,29 @@ void ebr_event_push(ebr_instance *instance, const void *event, size_t size)
 	event_append(instance, event, size);
 }
 
+static XrSession event_session(const XrEventDataBuffer *e)
+{
+	if (e->type == XR_TYPE_EVENT_DATA_SESSION_STATE_CHANGED)
+		return ((const XrEventDataSessionStateChanged *)e)->session;
+	if (e->type == XR_TYPE_EVENT_DATA_INTERACTION_PROFILE_CHANGED)
+		return ((const XrEventDataInteractionProfileChanged *)e)->session;
+	return XR_NULL_HANDLE;
+}
+
+/* The specification: queued events with destroyed handles are discarded. */
+void ebr_event_forget_session(ebr_instance *instance, XrSession session)
+{
+	uint32_t kept = 0;
+	for (uint32_t i = 0; i < instance->event_count; i++) {
+		const ebr_event *e = &instance->events[(instance->event_head + i) % EBR_EVENT_CAPACITY];
+		if (event_session(&e->data) == session)
+			continue;
+		instance->events[(instance->event_head + kept) % EBR_EVENT_CAPACITY] = *e;
+		kept++;
+	}
+	instance->event_count = kept;
+}
+
 void ebr_session_set_state(ebr_session *session, XrSessionState state)
 {
 	session->state = state;

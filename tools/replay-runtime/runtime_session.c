@@ -100,6 +100,7 @@ static XrResult XRAPI_CALL ebr_xrCreateSession(XrInstance instance,
 
 void ebr_session_destroy(ebr_session *session)
 {
+	ebr_event_forget_session(session->instance, (XrSession)(uintptr_t)session->base.handle);
 	for (ebr_object *o = session->instance->owned; o != NULL; o = o->next_owned)
 		if (o->type == EBR_TYPE_SPACE && ((ebr_space *)o)->session == session)
 			ebr_object_kill(o);
