@@ -101,6 +101,9 @@ ik_soak = executable('test_ik_soak', 'ik/test_soak.c', ik_helpers,
   dependencies: [solver_dep, cmocka_dep])
 test('ik_soak_short', ik_soak, args: ['20000'], suite: 'ik')
 test('ik_soak', ik_soak, args: ['1000000'], suite: 'ik-soak', timeout: 900)
+# a measurement for docs/performance.md, not a test
+executable('ik_scripted_iterations', 'ik/scripted_iterations.c',
+  dependencies: [solver_dep, embody_motion_dep])
 
 # --- trace, replay runtime, client [replay area]
 test('replay_trace', executable('test_replay_trace', 'replay/test_trace.c',

@@ -15,7 +15,7 @@
 
 static const char *kind_name(eb_arm_solver_kind kind)
 {
-	return kind == EB_ARM_SOLVER_CCD ? "ccd" : "fabrik";
+	return kind == EB_ARM_SOLVER_CCD ? "ccd" : kind == EB_ARM_SOLVER_FABRIK ? "fabrik" : "two_bone";
 }
 
 static int compare_int(const void *a, const void *b)
@@ -145,7 +145,9 @@ static void test_tracks_moving_goal(void **state)
 	       "%.1f%% of frames within 1 mm; wrist error p50 %.2f p95 %.2f p99 %.2f max %.2f mm\n",
 	       kind_name(kind), frames, params.max_iterations, (double)sum / frames,
 	       100.0 * within / frames, p50 * 1e3, p95 * 1e3, p99 * 1e3, worst * 1e3);
-	if (kind == EB_ARM_SOLVER_FABRIK) {
+	if (kind == EB_ARM_SOLVER_TWO_BONE) {
+		assert_true(within == frames);
+	} else if (kind == EB_ARM_SOLVER_FABRIK) {
 		assert_true(within >= frames * 97 / 100);
 		assert_true(p99 < 3e-3f);
 	} else {
@@ -438,12 +440,14 @@ static void test_motion_through_full_extension_is_smooth(void **unused)
 
 int main(void)
 {
-	static eb_arm_solver_kind ccd = EB_ARM_SOLVER_CCD, fabrik = EB_ARM_SOLVER_FABRIK;
+	static eb_arm_solver_kind ccd = EB_ARM_SOLVER_CCD, fabrik = EB_ARM_SOLVER_FABRIK,
+	                          two_bone = EB_ARM_SOLVER_TWO_BONE;
 	const struct CMUnitTest tests[] = {
 #define BOTH(fn) \
 		cmocka_unit_test_prestate(fn, &ccd), cmocka_unit_test_prestate(fn, &fabrik)
 		BOTH(test_converges_on_jumps),
 		BOTH(test_tracks_moving_goal),
+		cmocka_unit_test_prestate(test_tracks_moving_goal, &two_bone),
 		BOTH(test_unreachable_goal_gives_straight_arm),
 		BOTH(test_limits_hold_for_any_goal),
 		BOTH(test_hand_follows_goal),
