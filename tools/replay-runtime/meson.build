@@ -1,8 +1,7 @@
 # The replay runtime: an OpenXR runtime that plays an embody trace. Its
 # manifest lands next to the library: build/tools/replay-runtime/embody_replay_runtime.json.
 replay_runtime_map = files('runtime.map')
-replay_runtime = shared_module('embody_replay_runtime',
-  files(
+replay_runtime_sources = files(
     'runtime_actions.c',
     'runtime_handles.c',
     'runtime_instance.c',
@@ -13,7 +12,9 @@ replay_runtime = shared_module('embody_replay_runtime',
     'runtime_session.c',
     'runtime_spaces.c',
     'runtime_swapchain.c',
-  ),
+)
+replay_runtime_inc = include_directories('.', '../../layer')
+replay_runtime = shared_module('embody_replay_runtime', replay_runtime_sources,
   include_directories: include_directories('../../layer'),
   dependencies: [embody_trace_dep, openxr_headers_dep, threads_dep, cglm_dep, m_dep],
   gnu_symbol_visibility: 'hidden',
