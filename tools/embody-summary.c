@@ -25,7 +25,8 @@ typedef struct summary {
 	double skeleton_changed;
 	float bone_min[ARM_BONE_COUNT], bone_max[ARM_BONE_COUNT];
 	float worst_bone_drift;
-	float worst_wrist_mm[EB_SIDE_COUNT];
+	float worst_wrist_mm[EB_SIDE_COUNT];  /* where the controller was within reach */
+	long out_of_reach;
 	int calibration_changes;
 } summary;
 
@@ -50,8 +51,10 @@ static double number(const cJSON *object, const char *name)
 	return cJSON_IsNumber(item) ? item->valuedouble : NAN;
 }
 
-/* Distance in mm from the hand joint to the controller's wrist point, or NAN. */
-static float wrist_error_mm(const summary *s, const cJSON *spaces, const ebt_view_frame *frame, int side)
+/* Distance in mm from the hand joint to the controller's wrist point, or NAN;
+ * *out_reachable says whether the arm is long enough to get there. */
+static float wrist_error_mm(const summary *s, const cJSON *spaces, const ebt_view_frame *frame, int side,
+                            bool *out_reachable)
 {
 	eb_pose grip;
 	if (!read_pose(cJSON_GetObjectItemCaseSensitive(spaces, side ? "right_grip" : "left_grip"), &grip))
@@ -62,6 +65,16 @@ static float wrist_error_mm(const summary *s, const cJSON *spaces, const ebt_vie
 	vec3 wrist;
 	glm_quat_rotatev(grip.orientation, (float *)s->config.grip_to_wrist[side].position, wrist);
 	glm_vec3_add(wrist, grip.position, wrist);
+	int elbow = ebt_view_frame_parent(frame, hand);
+	int shoulder = elbow < 0 ? -1 : ebt_view_frame_parent(frame, elbow);
+	*out_reachable = false;
+	if (shoulder >= 0) {
+		float reach = glm_vec3_distance((float *)frame->joints[shoulder].position,
+		                                (float *)frame->joints[elbow].position) +
+		              glm_vec3_distance((float *)frame->joints[elbow].position,
+		                                (float *)frame->joints[hand].position);
+		*out_reachable = glm_vec3_distance(wrist, (float *)frame->joints[shoulder].position) <= reach;
+	}
 	return 1000.0f * glm_vec3_distance(wrist, (float *)frame->joints[hand].position);
 }
 
@@ -86,12 +99,12 @@ static void track_bones(summary *s, const ebt_view_frame *frame, double skeleton
 	}
 }
 
-static void print_mm(float mm)
+static void print_mm(float mm, bool reachable)
 {
 	if (isnan(mm))
-		printf("     -  ");
+		printf("     -    ");
 	else
-		printf(" %5.1f mm", mm);
+		printf(" %5.1f mm%s", mm, reachable ? " " : "*");
 }
 
 static void take_line(summary *s, const char *text, size_t length)
@@ -125,19 +138,24 @@ static void take_line(summary *s, const char *text, size_t length)
 	track_bones(s, &frame, number(avatar, "skeleton_changed"));
 
 	float wrist_mm[EB_SIDE_COUNT];
+	bool reachable[EB_SIDE_COUNT];
 	for (int side = 0; side < EB_SIDE_COUNT; side++) {
-		wrist_mm[side] = wrist_error_mm(s, spaces, &frame, side);
-		if (!isnan(wrist_mm[side]))
+		wrist_mm[side] = wrist_error_mm(s, spaces, &frame, side, &reachable[side]);
+		if (isnan(wrist_mm[side]))
+			continue;
+		if (reachable[side])
 			s->worst_wrist_mm[side] = fmaxf(s->worst_wrist_mm[side], wrist_mm[side]);
+		else
+			s->out_of_reach++;
 	}
 	if (t + s->first_time >= s->next_report) {
 		int head = ebt_view_frame_find(&frame, "head");
 		printf("%6.2f s  %-18s %-8s head %.2f m  wrist to controller L", t, s->calibration,
 		       frame.has_active && frame.active ? "active" : "inactive",
 		       head >= 0 ? frame.joints[head].position[1] : NAN);
-		print_mm(wrist_mm[EB_SIDE_LEFT]);
+		print_mm(wrist_mm[EB_SIDE_LEFT], reachable[EB_SIDE_LEFT]);
 		printf(" R");
-		print_mm(wrist_mm[EB_SIDE_RIGHT]);
+		print_mm(wrist_mm[EB_SIDE_RIGHT], reachable[EB_SIDE_RIGHT]);
 		printf("\n");
 		s->next_report += 1.0;
 	}
@@ -162,9 +180,11 @@ int main(int argc, char **argv)
 		fprintf(stderr, "embody-summary: no avatar frames on stdin (is the layer enabled?)\n");
 		return 1;
 	}
-	printf("%ld frames, %d calibration changes, ends %s; wrists at most %.1f mm (L) / %.1f mm (R) "
-	       "from the controllers; arm bones within %.3f mm of constant length\n",
+	printf("(* the controller was out of the arm's reach: the arm points at it)\n");
+	printf("%ld frames, %d calibration changes, ends %s; within reach the wrists were at most "
+	       "%.1f mm (L) / %.1f mm (R) from the controllers (%ld hand-frames out of reach); "
+	       "arm bones within %.3f mm of constant length\n",
 	       s.frames, s.calibration_changes, s.calibration, s.worst_wrist_mm[0], s.worst_wrist_mm[1],
-	       1000.0f * s.worst_bone_drift);
+	       s.out_of_reach, 1000.0f * s.worst_bone_drift);
 	return 0;
 }
