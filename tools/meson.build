@@ -72,6 +72,8 @@ embody_shm_reader_dep = declare_dependency(link_with: embody_shm_reader_lib,
 embody_dump_exe = executable('embody-dump', 'embody-dump.c',
   dependencies: [embody_shm_reader_dep],
   install: true)
+embody_shm_bench_exe = executable('embody-shm-bench', 'embody-shm-bench.c',
+  dependencies: [embody_shm_reader_dep, threads_dep])
 
 if cairo_dep.found()
   embody_view_inc = include_directories('view')

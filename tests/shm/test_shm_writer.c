@@ -244,6 +244,26 @@ static void test_crashed_writer_is_detected_and_its_block_replaced(void **state)
 	reap(next);
 }
 
+/* A writer that died but was not reaped yet (a zombie) answers kill(pid, 0);
+ * it is still a writer gone. */
+static void test_a_zombie_writer_is_gone(void **state)
+{
+	(void)state;
+	pid_t child = spawn_writer(1, 5, END_CRASH);
+	siginfo_t info;
+	memset(&info, 0, sizeof(info));
+	assert_int_equal(waitid(P_PID, (id_t)child, &info, WEXITED | WNOWAIT), 0); /* dead, not reaped */
+	assert_int_equal(kill(child, 0), 0);
+	assert_false(ebl_shm_pid_alive(child));
+	ebt_shm_reader *r;
+	ebt_shm_error e;
+	assert_int_equal(ebt_shm_reader_open_pid(prefix, child, &r, &e), EBT_SHM_WRITER_GONE);
+	reap(child);
+	char name[EBL_SHM_NAME_MAX];
+	assert_true(ebl_shm_name_format(prefix, getuid(), child, name, sizeof(name)));
+	shm_unlink(name);
+}
+
 /* A reader follows a writer that ends its session and a new one that starts. */
 static void test_reader_follows_across_writer_restart(void **state)
 {
@@ -392,6 +412,7 @@ int main(void)
 		cmocka_unit_test(test_crashed_writer_is_detected_and_its_block_replaced),
 		cmocka_unit_test(test_reader_follows_across_writer_restart),
 		cmocka_unit_test(test_a_reused_pid_is_a_gone_writer),
+		cmocka_unit_test(test_a_zombie_writer_is_gone),
 		cmocka_unit_test(test_mismatched_real_blocks_give_clean_errors),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);

@@ -4,6 +4,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <sched.h>
+#include <signal.h>
 #include <stdarg.h>
 #include <stdbool.h>
 #include <stdio.h>
@@ -11,6 +12,7 @@
 #include <string.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "shm_name.h"
@@ -26,8 +28,31 @@ struct ebt_shm_reader {
 	uint32_t joint_ids[EBL_SHM_MAX_JOINTS];
 	int64_t created_realtime_ns;
 	uint64_t last_frame;
+	int64_t proc_checked_ns; /* last full liveness check (pid, zombie, start time) */
 	char name[EBL_SHM_NAME_MAX];
 };
+
+/* A full liveness check reads /proc (tens of microseconds); between them
+ * only kill(pid, 0) runs, which sees an exited and reaped writer at once. */
+#define PROC_CHECK_INTERVAL_NS 100000000
+
+static int64_t monotonic_ns(void)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return (int64_t)ts.tv_sec * 1000000000 + ts.tv_nsec;
+}
+
+static bool writer_alive(ebt_shm_reader *r)
+{
+	if (kill(r->writer_pid, 0) != 0 && errno == ESRCH)
+		return false;
+	int64_t now = monotonic_ns();
+	if (now - r->proc_checked_ns < PROC_CHECK_INTERVAL_NS)
+		return true;
+	r->proc_checked_ns = now;
+	return ebl_shm_writer_alive(r->writer_pid, r->writer_start_ticks);
+}
 
 static const char *const status_strings[EBT_SHM_STATUS_COUNT] = {
 	[EBT_SHM_OK] = "ok",
@@ -197,6 +222,7 @@ static ebt_shm_status open_name(const char *name, pid_t expected_pid, ebt_shm_re
 		goto out;
 	}
 	r->check_pid = true;
+	r->proc_checked_ns = monotonic_ns();
 	if (!ebl_shm_writer_alive(r->writer_pid, r->writer_start_ticks)) {
 		s = fail(out_error, EBT_SHM_WRITER_GONE, 0, ebl_shm_pid_alive(r->writer_pid)
 			? "the writer of %s (pid %d) has exited without closing it; the pid now names another process"
@@ -304,7 +330,7 @@ static ebt_shm_status writer_gone_or(ebt_shm_reader *r, ebt_shm_status otherwise
 {
 	if (atomic_load_explicit(&r->block->state, memory_order_acquire) == EBL_SHM_STATE_CLOSED)
 		return EBT_SHM_WRITER_GONE;
-	if (r->check_pid && !ebl_shm_writer_alive(r->writer_pid, r->writer_start_ticks))
+	if (r->check_pid && !writer_alive(r))
 		return EBT_SHM_WRITER_GONE;
 	return otherwise;
 }

@@ -68,7 +68,10 @@ ebt_shm_status ebt_shm_reader_open_memory(const void *bytes, size_t size, ebt_sh
 
 void ebt_shm_reader_close(ebt_shm_reader *reader);
 
-/* The newest whole frame. Never blocks longer than the retry bound. */
+/* The newest whole frame. Never blocks longer than the retry bound. When the
+ * frame has not changed since the last read it also checks the writer: one
+ * that exited is "writer gone" at once, one left a zombie or whose pid now
+ * names another process within 0.1 s (that check reads /proc). */
 ebt_shm_status ebt_shm_reader_read(ebt_shm_reader *reader, ebt_shm_snapshot *out_snapshot);
 
 const char *ebt_shm_reader_name(const ebt_shm_reader *reader); /* "" for memory */
