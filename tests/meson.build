@@ -135,6 +135,12 @@ test('replay_client', executable('test_replay_client', 'replay/test_client.c',
   args: [embody_client_exe, meson.current_source_dir() / 'data/cmu_01_01_short.trace.json'],
   env: replay_env, depends: replay_runtime,
   suite: 'replay', timeout: 120)
+test('replay_runtime_events', executable('test_replay_runtime_events',
+    'replay/test_runtime_events.c', replay_runtime_sources,
+    include_directories: replay_runtime_inc,
+    dependencies: [embody_trace_dep, openxr_headers_dep, threads_dep, cglm_dep, m_dep,
+      cmocka_dep]),
+  suite: 'replay')
 test('replay_runtime_direct', executable('test_replay_runtime_direct',
     'replay/test_runtime_direct.c', replay_make_trace,
     include_directories: include_directories('../layer'),
