@@ -223,6 +223,28 @@ static void pooled_statistics_weight_every_frame(void **state)
 	ebt_eval_clip_fini(&b);
 }
 
+static void worst_frames_are_the_largest_and_apart(void **state)
+{
+	(void)state;
+	/* 10 frames at 10 Hz, both arms; peaks at frame 2 (right, 9 cm), frame 3
+	 * (left, 8 cm: too close to frame 2) and frame 7 (left, 5 cm) */
+	float elbow[20] = {0};
+	elbow[2 * 2 + 1] = 9.0f;
+	elbow[2 * 3 + 0] = 8.0f;
+	elbow[2 * 7 + 0] = 5.0f;
+	elbow[2 * 9 + 1] = NAN;
+	ebt_eval_result r = {.frames = 10, .frame_rate = 10.0};
+	r.error[EBT_EVAL_ELBOW] = elbow;
+	size_t picked[3];
+	ebt_eval_worst_frames(&r, 3, 0.25, picked);
+	assert_int_equal(picked[0], 2 * 2 + 1);
+	assert_int_equal(picked[1], 2 * 7 + 0);
+	assert_int_not_equal(picked[2] / 2, 2);
+	assert_int_not_equal(picked[2] / 2, 3);
+	ebt_eval_worst_frames(&r, 3, 0.0, picked);
+	assert_int_equal(picked[1], 2 * 3 + 0); /* no spacing: the next largest */
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -231,6 +253,7 @@ int main(void)
 		cmocka_unit_test(truth_ahead_scores_that_lag),
 		cmocka_unit_test(baselines_replace_the_arms),
 		cmocka_unit_test(pooled_statistics_weight_every_frame),
+		cmocka_unit_test(worst_frames_are_the_largest_and_apart),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -434,8 +434,9 @@ void ebt_eval_worst_frames(const ebt_eval_result *result, int count, double apar
 				continue;
 			bool near = false;
 			for (int p = 0; p < w && !near; p++)
-				near = out_samples[p] != (size_t)-1 &&
-				       fabs((double)(i / 2) - (double)(out_samples[p] / 2)) < apart;
+				near = out_samples[p] == i ||
+				       (out_samples[p] != (size_t)-1 &&
+				        fabs((double)(i / 2) - (double)(out_samples[p] / 2)) < apart);
 			if (!near)
 				best = i;
 		}
