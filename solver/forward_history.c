@@ -3,8 +3,8 @@
  * stability of each, the aCross and aLinear checks, three cases, and a 0.9/0.1
  * blend toward the chosen forward.
  *
- * Changes from the reference, all so that the same motion gives the same yaw
- * at any frame rate:
+ * Changes from the reference. The first three make the same motion give the
+ * same yaw at any frame rate:
  * - The 50-frame window is EB_FORWARD_WINDOW_SECONDS of time (50 frames at
  *   90 Hz); samples are weighted by the time they stand for.
  * - The 0.9/0.1 blend is the first-order lag it is at 90 Hz:
@@ -16,6 +16,7 @@
  *   The weights multiply as the reference's cases nest: head unstable = rate 0
  *   (keep); head stable and hands unstable = rate 1 toward the case-2 target;
  *   both stable = rate "all checks pass" toward the head forward, 0 = keep.
+ * The others come from synthetic tests and motion capture (docs/body-forward.md):
  * - The hand line gives an axis, not a direction; its perpendicular is taken
  *   on the head's side. The headset cannot yaw more than ~90 degrees from the
  *   chest, so this is the body's front, also with the arms crossed.
@@ -42,7 +43,10 @@
  * - agree 25..45: the head may look up to ~25 degrees off the chest forward
  *   in ordinary use; a 60 degree look is a head turn, not a body turn.
  * - aCross 20..30 off 90, aLinear 20..30 off 0: "near" in the reference; wide
- *   enough for the hand-line noise above. */
+ *   enough for the hand-line noise above.
+ * - turning: head and hand line each 5..15 off their means (a glance or a
+ *   turn, not tremor), the smaller at least 0.3..0.6 of the larger (a body
+ *   turns both alike; a walking arm swing alone does not reach it). */
 #include <math.h>
 
 #include <cglm/cglm.h>
