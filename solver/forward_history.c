@@ -46,7 +46,7 @@
  *   enough for the hand-line noise above.
  * - turning: head and hand line each 5..15 off their means (a glance or a
  *   turn, not tremor), the smaller at least 0.3..0.6 of the larger (a body
- *   turns both alike; a walking arm swing alone does not reach it). */
+ *   turns both alike; a glance during an arm swing seldom matches so). */
 #include <math.h>
 
 #include <cglm/cglm.h>
