@@ -347,6 +347,52 @@ static void test_ccd_damping_is_frame_rate_independent(void **unused)
 	assert_true(crisp < 1e-3f);
 }
 
+/* Like the two-bone solver, the iterative ones put the elbow in the plane of
+ * shoulder, goal and pole, on the pole's side. */
+static void test_elbow_in_pole_plane_on_pole_side(void **state)
+{
+	eb_arm_solver_kind kind = *(eb_arm_solver_kind *)*state;
+	eb_arm_params params = ik_params();
+	ik_rng rng = {99};
+	float worst_plane = 0.0f;
+
+	for (int i = 0; i < 3000; i++) {
+		eb_arm_solver_state arm;
+		eb_arm_goal goal;
+		eb_arm_pose pose;
+		vec3 u, to_pole, to_elbow, normal, pole_dir, elbow_dir;
+
+		eb_arm_solver_init(&arm);
+		ik_goal_init(i & 1, &goal);
+		goal.wrist[0] = goal.shoulder[0] + ik_uniform(&rng, -0.2f, 0.35f) * eb_arm_side_sign(i & 1);
+		goal.wrist[1] = goal.shoulder[1] + ik_uniform(&rng, -0.3f, 0.1f);
+		goal.wrist[2] = goal.shoulder[2] + ik_uniform(&rng, -0.45f, -0.25f);
+		if (glm_vec3_distance(goal.wrist, goal.shoulder) > 0.98f * (IK_UPPER + IK_LOWER))
+			continue;
+		goal.pole[0] = goal.shoulder[0] + ik_uniform(&rng, 0.1f, 0.6f) * eb_arm_side_sign(i & 1);
+		goal.pole[1] = goal.shoulder[1] + ik_uniform(&rng, -0.8f, -0.3f);
+		goal.pole[2] = goal.shoulder[2] + ik_uniform(&rng, -0.2f, 0.3f);
+		for (int f = 0; f < 3; f++)
+			eb_arm_solver_step(&arm, kind, &goal, &params, 1.0f / 90.0f, &pose);
+		assert_true(ik_reach_error(&goal, &pose) < 1.02e-3f);
+		glm_vec3_sub(goal.wrist, goal.shoulder, u);
+		glm_vec3_normalize(u);
+		glm_vec3_sub(goal.pole, goal.shoulder, to_pole);
+		glm_vec3_sub(pose.elbow, goal.shoulder, to_elbow);
+		glm_vec3_cross(u, to_pole, normal);
+		glm_vec3_normalize(normal);
+		worst_plane = fmaxf(worst_plane, fabsf(glm_vec3_dot(to_elbow, normal)));
+		glm_vec3_copy(to_pole, pole_dir);
+		glm_vec3_muladds(u, -glm_vec3_dot(to_pole, u), pole_dir);
+		glm_vec3_copy(to_elbow, elbow_dir);
+		glm_vec3_muladds(u, -glm_vec3_dot(to_elbow, u), elbow_dir);
+		assert_true(glm_vec3_dot(pole_dir, elbow_dir) > 0.0f);
+	}
+	printf("%s: elbow at most %.2f mm out of the shoulder-goal-pole plane\n", kind_name(kind),
+	       worst_plane * 1e3);
+	assert_true(worst_plane < 5e-4f);
+}
+
 /* A straight arm's roll about itself is set by the pole, as the two-bone
  * solver sets it, not by rounding noise in the bend. */
 static void test_straight_arm_roll_follows_pole(void **state)
@@ -453,6 +499,7 @@ int main(void)
 		BOTH(test_hand_follows_goal),
 		BOTH(test_degenerate_goals_are_safe),
 		BOTH(test_straight_arm_roll_follows_pole),
+		BOTH(test_elbow_in_pole_plane_on_pole_side),
 		cmocka_unit_test(test_motion_through_full_extension_is_smooth),
 		cmocka_unit_test(test_ccd_damping_is_frame_rate_independent),
 	};
