@@ -264,6 +264,50 @@ static void test_a_zombie_writer_is_gone(void **state)
 	shm_unlink(name);
 }
 
+/* Hostile bytes in a real shared-memory object, also cut short: the reader's
+ * open and read (through mmap) return a status and never crash. */
+static void test_fuzzed_real_blocks_never_crash_a_reader(void **state)
+{
+	(void)state;
+	uint64_t rng = 0x9e3779b97f4a7c15ull;
+	int opened = 0;
+	for (int round = 0; round < 400; round++) {
+		ebl_shm_writer *w = create_writer();
+		publish(w, 1);
+		uint8_t *bytes = (uint8_t *)ebl_shm_writer_block(w);
+		int edits = 1 + round % 6;
+		for (int k = 0; k < edits; k++) {
+			rng ^= rng << 13, rng ^= rng >> 7, rng ^= rng << 17;
+			/* mostly the header, where the checks are */
+			size_t at = (size_t)(rng >> 8) % (round % 2 ? 64 : sizeof(ebl_shm_block));
+			bytes[at] = (uint8_t)(rng >> 40);
+		}
+		int fd = shm_open(ebl_shm_writer_name(w), O_RDWR, 0);
+		assert_true(fd >= 0);
+		if (round % 5 == 0)
+			assert_int_equal(ftruncate(fd, (off_t)((rng >> 20) % sizeof(ebl_shm_block))), 0);
+		ebt_shm_reader *r;
+		ebt_shm_error e;
+		ebt_shm_status st = ebt_shm_reader_open_pid(prefix, getpid(), &r, &e);
+		if (st == EBT_SHM_OK) {
+			opened++;
+			ebt_shm_snapshot snap;
+			ebt_shm_reader_read(r, &snap);
+			assert_true(snap.joint_count <= EBL_SHM_MAX_JOINTS);
+			ebt_shm_reader_close(r);
+		} else {
+			assert_null(r);
+			assert_int_equal(e.status, st);
+			assert_true(strlen(e.message) > 0);
+		}
+		/* give destroy its whole mapping back */
+		assert_int_equal(ftruncate(fd, sizeof(ebl_shm_block)), 0);
+		close(fd);
+		ebl_shm_writer_destroy(w);
+	}
+	assert_true(opened > 0); /* some rounds left the header valid: reads ran too */
+}
+
 /* A reader follows a writer that ends its session and a new one that starts. */
 static void test_reader_follows_across_writer_restart(void **state)
 {
@@ -413,6 +457,7 @@ int main(void)
 		cmocka_unit_test(test_reader_follows_across_writer_restart),
 		cmocka_unit_test(test_a_reused_pid_is_a_gone_writer),
 		cmocka_unit_test(test_a_zombie_writer_is_gone),
+		cmocka_unit_test(test_fuzzed_real_blocks_never_crash_a_reader),
 		cmocka_unit_test(test_mismatched_real_blocks_give_clean_errors),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
