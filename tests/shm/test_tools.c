@@ -183,6 +183,62 @@ static void test_dump_follow_prints_new_frames_as_they_come(void **state)
 	ebl_shm_writer_destroy(w);
 }
 
+static size_t lines_in(const char *path)
+{
+	char *text = slurp(path);
+	size_t n = 0;
+	for (const char *c = text; *c != '\0'; c++)
+		n += *c == '\n';
+	free(text);
+	return n;
+}
+
+/* Without --pid, --follow goes on with the next block of the user when its
+ * writer ends: here the same process ends its session and starts another. */
+static void test_dump_follow_goes_on_after_a_restart(void **state)
+{
+	(void)state;
+	ebl_shm_writer *w = create_writer();
+	publish(w, 1);
+	pid_t dump = start((char *[]){ (char *)dump_exe, "--follow", "--count", "6", "--interval", "1",
+		"--wait", "10", "--prefix", prefix, NULL });
+	char out[128];
+	snprintf(out, sizeof(out), "%s/out", tmp_dir);
+	uint64_t n = 1;
+	struct timespec tick = { 0, 5000000 };
+	for (int i = 0; i < 2000 && lines_in(out) < 2 && !exited(dump); i++) {
+		nanosleep(&tick, NULL);
+		publish(w, ++n);
+	}
+	ebl_shm_writer_destroy(w);
+	nanosleep(&tick, NULL);
+	w = create_writer();
+	n = 100;
+	for (int i = 0; i < 2000 && !exited(dump); i++) {
+		nanosleep(&tick, NULL);
+		publish(w, ++n);
+	}
+	run_result r = finish(dump);
+	assert_int_equal(r.exit_code, 0);
+	assert_non_null(strstr(r.err, "is gone; waiting"));
+	int lines = 0;
+	bool restarted = false;
+	uint64_t last = 0;
+	for (char *line = strtok(r.out, "\n"); line != NULL; line = strtok(NULL, "\n"), lines++) {
+		cJSON *json = cJSON_Parse(line);
+		assert_non_null(json);
+		uint64_t frame = (uint64_t)cJSON_GetObjectItem(json, "frame")->valuedouble;
+		if (lines > 0 && frame < last)
+			restarted = true; /* the new block counts from 1 again */
+		last = frame;
+		cJSON_Delete(json);
+	}
+	assert_int_equal(lines, 6);
+	assert_true(restarted);
+	run_free(&r);
+	ebl_shm_writer_destroy(w);
+}
+
 static void expect_dump_failure(const char *pid, int code, const char *words)
 {
 	run_result r = run((char *[]){ (char *)dump_exe, "--once", "--prefix", prefix, "--pid", (char *)pid, NULL });
@@ -330,6 +386,7 @@ int main(int argc, char **argv)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_dump_once_prints_the_newest_frame_exactly),
 		cmocka_unit_test(test_dump_follow_prints_new_frames_as_they_come),
+		cmocka_unit_test(test_dump_follow_goes_on_after_a_restart),
 		cmocka_unit_test(test_dump_exit_codes_say_what_is_wrong),
 		cmocka_unit_test(test_view_draws_a_dumped_frame_a_live_block_and_a_strip),
 	};
