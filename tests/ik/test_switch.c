@@ -181,7 +181,12 @@ static void test_bad_goal_holds_the_last_pose(void **unused)
 		case 4: bad.pole[2] = NAN; break;
 		}
 		eb_arm_solver_step(&arm, EB_ARM_SOLVER_FABRIK, &bad, &params, 1.0f / 90.0f, &out);
-		assert_memory_equal(&out, &good, sizeof(out));
+		/* field by field: the struct's padding is not part of the pose */
+		assert_memory_equal(out.upper, good.upper, sizeof(versor));
+		assert_memory_equal(out.lower, good.lower, sizeof(versor));
+		assert_memory_equal(out.hand, good.hand, sizeof(versor));
+		assert_memory_equal(out.elbow, good.elbow, sizeof(vec3));
+		assert_memory_equal(out.wrist, good.wrist, sizeof(vec3));
 	}
 	/* quaternions that cannot be used are replaced, not trusted */
 	glm_vec4_zero(goal.torso);
