@@ -242,6 +242,8 @@ test('shm_fuzz_reader', executable('fuzz_shm_reader',
     dependencies: [embody_shm_reader_dep]),
   args: ['-n', '20000'],
   suite: 'shm', timeout: 120)
+# runs the benchmark briefly so that it keeps working; its figures are not checked
+test('shm_bench_smoke', embody_shm_bench_exe, args: ['1000'], suite: 'shm')
 if cairo_dep.found()
   shm_lsan_env = ['LSAN_OPTIONS=suppressions=' + meson.current_source_dir() / 'shm' / 'lsan.supp']
   test('shm_view', executable('test_view', 'shm/test_view.c',
