@@ -194,7 +194,7 @@ static ebt_shm_status open_name(const char *name, pid_t expected_pid, ebt_shm_re
 	}
 	size_t size = st.st_size > 0 ? (size_t)st.st_size : 0;
 	if (size > sizeof(ebl_shm_block))
-		size = sizeof(ebl_shm_block) + 1; /* enough to see it is too big */
+		size = sizeof(ebl_shm_block);
 	ebt_shm_reader *r = calloc(1, sizeof(*r));
 	if (r == NULL) {
 		close(fd);
