@@ -43,6 +43,7 @@ void ebl_shm_writer_destroy(ebl_shm_writer *writer);
 void ebl_shm_writer_publish(ebl_shm_writer *writer, const ebl_shm_update *update);
 
 const char *ebl_shm_writer_name(const ebl_shm_writer *writer); /* "/embody-1000-4242" */
+/* The mapped block itself, for tests that corrupt it on purpose. */
 ebl_shm_block *ebl_shm_writer_block(ebl_shm_writer *writer);
 
 /* The same on caller-owned memory (tests, fuzzing, other transports).
