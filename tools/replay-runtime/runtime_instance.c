@@ -1,7 +1,6 @@
 /* Instance, system and event queue: what exists before a session does. */
 #include "runtime.h"
 
-#include <inttypes.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
