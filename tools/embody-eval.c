@@ -261,9 +261,9 @@ static void print_targets(const ebt_eval_run_set *run)
 {
 	char label[64];
 	const ebt_eval_summary *s = &run->overall;
-	printf("Targets, best configuration (%s%s), all clips together:\n\n",
+	printf("Targets, best configuration (%s, calibrated%s%s), all clips together:\n\n",
 	       setup_label(&run->setup, label, sizeof(label)),
-	       run->setup.oracle ? ", oracle" : run->setup.true_torso ? ", true torso" : ", calibrated");
+	       run->setup.oracle ? ", true arm lengths" : "", run->setup.true_torso ? ", true torso" : "");
 	printf("| measure | value | target | |\n|---|---|---|---|\n");
 	target("elbow error, mean", s->stats[EBT_EVAL_ELBOW].mean, "cm", 4.0);
 	target("elbow error, p95", s->stats[EBT_EVAL_ELBOW].p95, "cm", 8.0);
