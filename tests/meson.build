@@ -221,6 +221,17 @@ test('layer_example', executable('layer_example_app', 'layer/example_app.c',
 test('layer_example_matches_doc', executable('test_layer_example_doc', 'layer/test_example_doc.c'),
   args: [meson.project_source_root() / 'docs' / 'extension.md', meson.current_source_dir() / 'layer' / 'example_app.c'],
   suite: 'layer')
+# Per-frame allocations from the layer's library: none (malloc interposed, so not under ASan).
+if get_option('b_sanitize') == 'none'
+  test('layer_frame_allocations', executable('test_layer_frame_allocations', 'layer/test_frame_allocations.c',
+      '../tools/layer-bench/stack_app.c',
+      include_directories: [layer_inc, include_directories('../tools/layer-bench')],
+      dependencies: [openxr_loader_dep, dl_dep]),
+    args: [meson.project_build_root() / 'tools' / 'replay-runtime' / 'embody_replay_runtime.json',
+      meson.project_build_root() / 'manifest', meson.current_source_dir() / 'data' / 'cmu_01_01_short.trace.json'],
+    depends: [embody_layer, replay_runtime],
+    suite: 'layer', is_parallel: false)
+endif
 if add_languages('cpp', required: false, native: false)
   test('layer_header_cpp', executable('test_layer_header_cpp', 'layer/header_cpp.cpp',
       include_directories: layer_inc, dependencies: [openxr_headers_dep]),

@@ -1,0 +1,137 @@
+/* The layer's per-frame path allocates nothing: over hundreds of frames of an
+ * application that syncs, waits, ends frames and reads the avatar (with shared
+ * memory publishing), no malloc, calloc or realloc is called from the layer's
+ * library. malloc is interposed in this program; a call counts for the layer
+ * when its return address lies in libXrApiLayer_embody.so. argv: runtime
+ * manifest, layer manifest folder, trace. Built without sanitizers only (ASan
+ * owns malloc there). */
+#define _GNU_SOURCE
+#include <dlfcn.h>
+#include <stdatomic.h>
+#include <stdbool.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "stack_app.h"
+
+extern void *__libc_malloc(size_t size);
+extern void *__libc_calloc(size_t count, size_t size);
+extern void *__libc_realloc(void *pointer, size_t size);
+
+static void *layer_base;
+static atomic_int layer_calls;
+static _Thread_local bool inside;
+
+static void count(void *caller)
+{
+	if (!layer_base || inside)
+		return;
+	inside = true;
+	Dl_info info;
+	if (dladdr(caller, &info) && info.dli_fbase == layer_base)
+		atomic_fetch_add(&layer_calls, 1);
+	inside = false;
+}
+
+void *malloc(size_t size)
+{
+	count(__builtin_return_address(0));
+	return __libc_malloc(size);
+}
+
+void *calloc(size_t count_, size_t size)
+{
+	count(__builtin_return_address(0));
+	return __libc_calloc(count_, size);
+}
+
+void *realloc(void *pointer, size_t size)
+{
+	count(__builtin_return_address(0));
+	return __libc_realloc(pointer, size);
+}
+
+static bool find_layer(void)
+{
+	void *handle = dlopen("libXrApiLayer_embody.so", RTLD_NOW | RTLD_NOLOAD);
+	if (!handle)
+		return false;
+	void *symbol = dlsym(handle, "xrNegotiateLoaderApiLayerInterface");
+	Dl_info info;
+	bool found = symbol && dladdr(symbol, &info);
+	if (found)
+		layer_base = info.dli_fbase;
+	dlclose(handle);
+	return found;
+}
+
+int main(int argc, char **argv)
+{
+	if (argc != 4) {
+		fprintf(stderr, "usage: %s runtime.json manifest-dir trace.json\n", argv[0]);
+		return 2;
+	}
+	char state_dir[] = "/tmp/embody-alloc-XXXXXX";
+	if (!mkdtemp(state_dir))
+		return 1;
+	setenv("XDG_STATE_HOME", state_dir, 1);
+	setenv("XDG_CONFIG_HOME", state_dir, 1);
+	unsetenv("EMBODY_CONFIG");
+	setenv("XR_RUNTIME_JSON", argv[1], 1);
+	setenv("XR_API_LAYER_PATH", argv[2], 1);
+	setenv("XR_ENABLE_API_LAYERS", "XR_APILAYER_NOVENDOR_embody", 1);
+	setenv("EMBODY_REPLAY_TRACE", argv[3], 1);
+	setenv("EMBODY_REPLAY_FAST", "1", 1);
+	setenv("EMBODY_REPLAY_CONTROLLER", "touch", 1);
+
+	stack_app app = {0};
+	if (XR_FAILED(stack_app_open(&app, true, "/interaction_profiles/oculus/touch_controller")) || !find_layer()) {
+		fprintf(stderr, "cannot start the session with the layer\n");
+		return 1;
+	}
+	/* The first frames may set up (the layer attaches, creates its spaces). */
+	for (int i = 0; i < 20; i++)
+		stack_app_frame(&app);
+	/* A control: a call from the layer's library is seen. */
+	stack_app_frame(&app);
+	atomic_store(&layer_calls, 0);
+	int active = 0;
+	const int frames = 500;
+	for (int i = 0; i < frames; i++) {
+		if (!stack_app_frame(&app))
+			break;
+		XrAvatarJointLocationEMBODYX joints[XR_AVATAR_JOINT_COUNT_EMBODYX];
+		XrAvatarJointsLocateInfoEMBODYX info = {.type = XR_TYPE_AVATAR_JOINTS_LOCATE_INFO_EMBODYX,
+		                                        .baseSpace = app.local, .time = app.display_time};
+		XrAvatarJointLocationsEMBODYX locations = {.type = XR_TYPE_AVATAR_JOINT_LOCATIONS_EMBODYX,
+		                                           .jointCount = XR_AVATAR_JOINT_COUNT_EMBODYX,
+		                                           .jointLocations = joints};
+		app.locate_joints(app.tracker, &info, &locations);
+		active += locations.isActive;
+	}
+	int per_frame = atomic_load(&layer_calls);
+	/* Control: tearing down does free and the create path does allocate from
+	 * the layer, so the counter would see a per-frame allocation. */
+	stack_app_close(&app);
+	stack_app again = {0};
+	atomic_store(&layer_calls, 0);
+	XrResult reopened = stack_app_open(&again, true, "/interaction_profiles/oculus/touch_controller");
+	int at_create = atomic_load(&layer_calls);
+	stack_app_close(&again);
+	char command[64];
+	snprintf(command, sizeof(command), "rm -rf '%s'", state_dir);
+	if (system(command) != 0)
+		return 1;
+	printf("frames=%d active=%d layer_allocations_in_frames=%d layer_allocations_at_create=%d\n", frames, active,
+	       per_frame, at_create);
+	if (XR_FAILED(reopened) || at_create == 0) {
+		fprintf(stderr, "the control failed: no allocation seen from the layer while creating a session\n");
+		return 1;
+	}
+	if (active < frames / 2) {
+		fprintf(stderr, "the avatar was active in only %d of %d frames\n", active, frames);
+		return 1;
+	}
+	return per_frame == 0 ? 0 : 1;
+}
