@@ -93,8 +93,6 @@ int main(int argc, char **argv)
 	/* The first frames may set up (the layer attaches, creates its spaces). */
 	for (int i = 0; i < 20; i++)
 		stack_app_frame(&app);
-	/* A control: a call from the layer's library is seen. */
-	stack_app_frame(&app);
 	atomic_store(&layer_calls, 0);
 	int active = 0;
 	const int frames = 500;
