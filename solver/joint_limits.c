@@ -7,24 +7,29 @@
 #include "arm_chain.h"
 #include "arm_twist.h"
 
+/* The shoulder's ranges are wide enough for motion capture of real people
+ * (boxing, reaching) seen through the avatar's own torso estimate: with a
+ * 110 deg cone and -100..120 deg of twist, 1 % of reachable wrists in the
+ * assimp BVH clips were held back; at these values 4 of ~16,000. The cone
+ * still excludes the arm pointing backward across the back. */
 static const eb_joint_limits default_limits = {
 	.elbow_min = 0.0f,
 	.elbow_max = 150.0f * GLM_PIf / 180.0f,
 	.shoulder_cone_forward = 45.0f * GLM_PIf / 180.0f,
-	.shoulder_swing_max = 110.0f * GLM_PIf / 180.0f,
-	.shoulder_twist_min = -100.0f * GLM_PIf / 180.0f,
-	.shoulder_twist_max = 120.0f * GLM_PIf / 180.0f,
+	.shoulder_swing_max = 125.0f * GLM_PIf / 180.0f,
+	.shoulder_twist_min = -115.0f * GLM_PIf / 180.0f,
+	.shoulder_twist_max = 140.0f * GLM_PIf / 180.0f,
 	.wrist_swing_max = 80.0f * GLM_PIf / 180.0f,
 	/* what eb_joint_limits_derive gives for the angles above (a test checks) */
 	.cos_elbow_max = -0.86602540f,
 	.sin_half_cone_forward = 0.38268343f,
 	.cos_half_cone_forward = 0.92387953f,
-	.sin_half_shoulder_swing = 0.81915204f,
-	.cos_half_shoulder_swing = 0.57357644f,
-	.sin_half_twist_min = -0.76604444f,
-	.cos_half_twist_min = 0.64278761f,
-	.sin_half_twist_max = 0.86602540f,
-	.cos_half_twist_max = 0.5f,
+	.sin_half_shoulder_swing = 0.88701083f,
+	.cos_half_shoulder_swing = 0.46174861f,
+	.sin_half_twist_min = -0.84339145f,
+	.cos_half_twist_min = 0.53729961f,
+	.sin_half_twist_max = 0.93969262f,
+	.cos_half_twist_max = 0.34202014f,
 	.sin_half_wrist_swing = 0.64278761f,
 	.cos_half_wrist_swing = 0.76604444f,
 };

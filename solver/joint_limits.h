@@ -34,8 +34,8 @@ typedef struct eb_joint_limits {
 	float sin_half_wrist_swing, cos_half_wrist_swing;
 } eb_joint_limits;
 
-/* Elbow 0..150 deg; shoulder cone 110 deg around the T-pose arm turned 45 deg
- * forward, twist -100..+120 deg; wrist swing 80 deg. */
+/* Elbow 0..150 deg; shoulder cone 125 deg around the T-pose arm turned 45 deg
+ * forward, twist -115..+140 deg; wrist swing 80 deg. */
 const eb_joint_limits *eb_joint_limits_default(void);
 
 /* Fills the derived fields from the angles. */
