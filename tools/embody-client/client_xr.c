@@ -2,6 +2,7 @@
 #include "client.h"
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 bool ebc_check(ebc_client *client, XrResult result, const char *what)
@@ -21,17 +22,17 @@ static bool runtime_has(const char *extension)
 	uint32_t n = 0;
 	if (XR_FAILED(xrEnumerateInstanceExtensionProperties(NULL, 0, &n, NULL)) || n == 0)
 		return false;
-	XrExtensionProperties props[128];
-	if (n > 128)
-		n = 128;
-	for (uint32_t i = 0; i < n; i++)
-		props[i] = (XrExtensionProperties){.type = XR_TYPE_EXTENSION_PROPERTIES};
-	if (XR_FAILED(xrEnumerateInstanceExtensionProperties(NULL, n, &n, props)))
+	XrExtensionProperties *props = calloc(n, sizeof(*props));
+	if (props == NULL)
 		return false;
 	for (uint32_t i = 0; i < n; i++)
-		if (strcmp(props[i].extensionName, extension) == 0)
-			return true;
-	return false;
+		props[i].type = XR_TYPE_EXTENSION_PROPERTIES;
+	bool found = false;
+	if (XR_SUCCEEDED(xrEnumerateInstanceExtensionProperties(NULL, n, &n, props)))
+		for (uint32_t i = 0; i < n && !found; i++)
+			found = strcmp(props[i].extensionName, extension) == 0;
+	free(props);
+	return found;
 }
 
 static bool create_instance(ebc_client *c)
