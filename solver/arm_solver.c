@@ -12,6 +12,8 @@
 
 void eb_arm_solver_init(eb_arm_solver_state *state)
 {
+	if (!state)
+		return;
 	memset(state, 0, sizeof(*state));
 	state->kind = EB_ARM_SOLVER_TWO_BONE;
 	eb_arm_chain_rest(&state->output);
@@ -110,10 +112,14 @@ void eb_arm_solver_step(eb_arm_solver_state *state, eb_arm_solver_kind kind,
                         const eb_arm_goal *goal, const eb_arm_params *params, float dt,
                         eb_arm_pose *out_pose)
 {
+	static const eb_arm_params defaults = {.max_iterations = 12, .tolerance = 1e-3f};
 	eb_arm_goal g;
-	eb_arm_params p = sanitize_params(params);
+	eb_arm_params p = sanitize_params(params ? params : &defaults);
 	eb_arm_chain chain, from;
 	bool ran[EB_ARM_SOLVER_COUNT] = {false};
+
+	if (!state || !goal || !out_pose)
+		return;
 
 	if ((unsigned)kind >= EB_ARM_SOLVER_COUNT)
 		kind = EB_ARM_SOLVER_TWO_BONE;

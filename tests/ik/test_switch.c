@@ -196,6 +196,13 @@ static void test_bad_goal_holds_the_last_pose(void **unused)
 		assert_true(ik_pose_finite(&out));
 		assert_true(ik_reach_error(&goal, &out) < 1e-3f);
 	}
+	/* missing arguments are tolerated */
+	eb_arm_solver_step(NULL, EB_ARM_SOLVER_CCD, &goal, &params, 1.0f / 90.0f, &out);
+	eb_arm_solver_step(&arm, EB_ARM_SOLVER_CCD, NULL, &params, 1.0f / 90.0f, &out);
+	eb_arm_solver_step(&arm, EB_ARM_SOLVER_CCD, &goal, &params, 1.0f / 90.0f, NULL);
+	eb_arm_solver_step(&arm, EB_ARM_SOLVER_CCD, &goal, NULL, 1.0f / 90.0f, &out);
+	assert_true(ik_pose_finite(&out));
+	assert_true(ik_reach_error(&goal, &out) < 1e-3f);
 	/* bad parameters and dt are tolerated */
 	params.max_iterations = -5;
 	params.tolerance = NAN;
