@@ -243,11 +243,15 @@ static bool motion_measures(ebt_eval_result *out)
 		free(tracks_e);
 		return false;
 	}
-	for (size_t tr = 0; tr < 4; tr++)
+	/* relative to each skeleton's own shoulder: the arm's motion, not the torso's */
+	for (size_t tr = 0; tr < 4; tr++) {
+		size_t shoulder = tr % 2 ? EB_JOINT_RIGHT_UPPER_ARM : EB_JOINT_LEFT_UPPER_ARM;
 		for (size_t k = 0; k < n; k++) {
-			glm_vec3_copy(out->truth[k * EB_JOINT_COUNT + arm_points[tr]], tracks_t[tr * n + k]);
-			glm_vec3_copy(out->estimate[k * EB_JOINT_COUNT + arm_points[tr]], tracks_e[tr * n + k]);
+			const vec3 *t = out->truth + k * EB_JOINT_COUNT, *e = out->estimate + k * EB_JOINT_COUNT;
+			glm_vec3_sub((float *)t[arm_points[tr]], (float *)t[shoulder], tracks_t[tr * n + k]);
+			glm_vec3_sub((float *)e[arm_points[tr]], (float *)e[shoulder], tracks_e[tr * n + k]);
 		}
+	}
 	int window = (int)(LAG_WINDOW_SECONDS * out->frame_rate);
 	double shift;
 	out->summary.has_lag = ebt_eval_lag(tracks_t, tracks_e, n, 4, window, &shift);

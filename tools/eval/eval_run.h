@@ -55,7 +55,8 @@ typedef struct ebt_eval_summary {
 	double reachable_share; /* of arm samples whose wrist target is reachable */
 	double wrist_within_5mm;/* of the reachable samples, the share within 5 mm */
 	double jitter;          /* mean elbow jerk over the truth's */
-	double lag_ms;          /* arm delay (elbows and wrists) by cross-correlation */
+	double lag_ms;          /* arm delay by cross-correlation: elbows and wrists relative
+	                           to their own skeleton's shoulder */
 	double yaw_lag_ms;      /* chest heading delay */
 	bool has_lag, has_yaw_lag;
 } ebt_eval_summary;
