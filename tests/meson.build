@@ -39,9 +39,13 @@ test('monado_feed', executable('test_monado_feed',
 # replay-runtime output in the monado-feed suite. [forward area]
 monado_check_exe = executable('monado_check', 'monado/monado_check.c',
   dependencies: [cjson_dep, m_dep])
+monado_probe_exe = executable('monado_probe', 'monado/monado_probe.c',
+  include_directories: include_directories('../layer/include'),
+  dependencies: [openxr_loader_dep, cjson_dep])
 replay_runtime_manifest = meson.project_build_root() / 'tools' / 'replay-runtime' / 'embody_replay_runtime.json'
 bundled_trace = meson.current_source_dir() / 'data' / 'cmu_01_01_short.trace.json'
 monado_suite_args = ['--feeder', monado_feed_exe, '--check', monado_check_exe,
+  '--probe', monado_probe_exe,
   '--layer-manifests', meson.project_build_root() / 'manifest',
   '--replay-runtime', replay_runtime_manifest, '--trace', bundled_trace]
 monado_suite_depends = []
@@ -66,6 +70,10 @@ if is_variable('embody_client_exe') and is_variable('embody_dump_exe')
       replay_runtime_manifest, meson.project_build_root() / 'manifest'],
     depends: monado_suite_depends, env: monado_lsan_env, suite: 'monado-feed', timeout: 120)
 endif
+test('monado_probe', find_program('monado/test_monado_probe.sh'),
+  args: [monado_probe_exe, monado_check_exe, replay_runtime_manifest,
+    meson.project_build_root() / 'manifest', bundled_trace],
+  depends: monado_suite_depends, env: monado_lsan_env, suite: 'monado-feed', timeout: 60)
 
 # --- calibration and profile [calibration area]
 calibration_synth = files('calibration/tpose_synth.c')

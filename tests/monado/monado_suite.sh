@@ -13,31 +13,26 @@
 #   3. reference: plays that trace on embody's own replay runtime with the
 #      client and the layer, and reads the published avatar with embody-dump;
 #   4. remote driver: starts monado-service with the null compositor and the
-#      remote driver, starts the client with the layer, and once its session
-#      publishes, feeds the trace with monado-feed; the avatar read with
-#      embody-dump must become active, finish calibration (the A presses
-#      travel through Monado's Index-as-Touch bindings) and fit a body within
-#      5 cm of the reference run's (Monado delivers the newest packet a frame
-#      or so late; the capture averages over that);
-#   5. simulated devices: the client without and with the layer on
+#      remote driver, starts monado_probe (a headless application without a
+#      frame loop, as Monado's null compositor needs) with the layer, and once
+#      its session runs, feeds the trace with monado-feed; the avatar the probe
+#      reads through XR_EMBODYX_avatar_pose must become active, finish
+#      calibration (the A presses travel through Monado's Index-as-Touch
+#      bindings) and fit a body within 5 cm of the reference run's (Monado
+#      delivers the newest packet a frame or so late; the capture averages
+#      over that);
+#   5. simulated devices: the probe without and with the layer on
 #      SIMULATED_ENABLE=1 with simple controllers: the application's own
 #      actions and grip locations are the same, the avatar is active with the
 #      head near 1.6 m and the wrists near the still controllers, and the
 #      layer logs no error.
 #
 # Honesty note: Monado is not packaged for Debian bookworm, so this script has
-# only run here in its skipping form; parts 1 and 4-5 follow Monado 25.x's
-# documented behaviour (docs/monado.md) but have not been run against a
-# Monado build. The checks themselves (monado_check) are tested on replay
-# runtime output in the monado-feed suite.
-#
-# A headless client on Monado must not run the xrWaitFrame/xrBeginFrame/
-# xrEndFrame loop (xrBeginFrame fails there) and takes its times from
-# xrConvertTimespecTimeToTimeKHR. The client's option for that is
-# $client_headless below; without it this suite fails and says so.
+# only run here as far as the namespace and the reference run; parts 4-5
+# follow Monado 25.x's documented behaviour (docs/monado.md) but have not been
+# run against a Monado build. The checks (monado_check) and the probe are
+# tried on the replay runtime in the monado-feed suite.
 set -eu
-
-client_headless=--no-frame-loop
 
 skip() { echo "SKIPPED: $*"; exit 77; }
 fail() { echo "FAIL: $*" >&2; exit 1; }
@@ -63,7 +58,7 @@ if ip -o link show | grep -v ': lo:' | grep -q .; then
 	fail "the namespace has interfaces besides loopback; refusing to start the remote hub"
 fi
 
-feeder='' client='' dump='' check='' manifests='' replay='' trace=''
+feeder='' client='' dump='' check='' probe='' manifests='' replay='' trace=''
 while [ $# -gt 0 ]; do
 	case "$1" in
 	--feeder) feeder=$2 ;;
@@ -71,6 +66,7 @@ while [ $# -gt 0 ]; do
 	--dump) dump=$2 ;;
 	--trace) trace=$2 ;;
 	--check) check=$2 ;;
+	--probe) probe=$2 ;;
 	--layer-manifests) manifests=$2 ;;
 	--replay-runtime) replay=$2 ;;
 	*) fail "unknown option $1" ;;
@@ -81,17 +77,14 @@ done
 # From here on the user asked for the Monado suite: a missing piece is a
 # failure with a message, not a skip.
 [ -f "$MONADO_RUNTIME_JSON" ] || fail "MONADO_RUNTIME_JSON=$MONADO_RUNTIME_JSON is not a file"
-for tool in "$feeder" "$client" "$dump" "$check"; do
+for tool in "$feeder" "$client" "$dump" "$check" "$probe"; do
 	if [ -z "$tool" ] || [ ! -x "$tool" ]; then
-		fail "a tool the suite needs is not built: '$tool' (monado-feed, embody-client, embody-dump, monado_check)"
+		fail "a tool the suite needs is not built: '$tool' (monado-feed, embody-client, embody-dump, monado_check, monado_probe)"
 	fi
 done
 [ -d "$manifests" ] || fail "layer manifest directory missing (--layer-manifests '$manifests')"
 [ -f "$replay" ] || fail "replay runtime manifest missing (--replay-runtime '$replay')"
 [ -r "$trace" ] || fail "the bundled trace is missing (--trace '$trace')"
-"$client" --help 2>&1 | grep -q -- "$client_headless" ||
-	fail "embody-client has no $client_headless option: it cannot run headless on Monado" \
-	     "(xrBeginFrame fails there; issue 9)"
 work=$(mktemp -d /tmp/embody-monado-XXXXXX)
 pids=
 stop_all() {
@@ -156,25 +149,28 @@ no_layer_errors() { # $1: layer log
 	if grep '^embody error:' "$1" >&2; then fail "the layer logged errors ($1)"; fi
 }
 
-# 4. The remote driver, fed from the trace once the client's session publishes.
+# 4. The remote driver, fed from the trace once the probe's session runs.
 printf '{"remote": {"version": 0, "port": 4242, "view_count": 2}}\n' \
 	>"$XDG_CONFIG_HOME/monado/config_v0.json"
 export P_OVERRIDE_ACTIVE_CONFIG=remote
 start_service remote
 layer_on
-EMBODY_LOG_FILE="$work/remote-layer.log" "$client" "$client_headless" --frames 900 \
-	>"$work/remote-client.jsonl" 2>"$work/remote-client.err" &
-client_pid=$!
-pids="$pids $client_pid"
-"$dump" --once --pid "$client_pid" --wait 30 >/dev/null 2>"$work/remote-dump.err" ||
-	fail "remote: no avatar published on Monado: $(cat "$work/remote-dump.err"; tail -3 "$work/remote-client.err")"
+EMBODY_LOG_FILE="$work/remote-layer.log" "$probe" --frames 900 --avatar "$work/remote-avatar.jsonl" \
+	>"$work/remote-probe.jsonl" 2>"$work/remote-probe.err" &
+probe_pid=$!
+pids="$pids $probe_pid"
+i=0
+until grep -q '"frame":' "$work/remote-probe.jsonl" 2>/dev/null; do
+	i=$((i + 1))
+	[ $i -le 300 ] || fail "remote: the probe's session never ran on Monado: $(tail -3 "$work/remote-probe.err")"
+	sleep 0.1
+done
 "$feeder" "$trace" --port 4242 --wait 10 >"$work/feed.out" 2>"$work/feed.err" &
 pids="$pids $!"
-"$dump" --follow --pid "$client_pid" --interval 20 >"$work/remote-dump.jsonl" 2>>"$work/remote-dump.err" || true
-wait "$client_pid" || fail "remote: the client failed on Monado: $(tail -3 "$work/remote-client.err")"
-grep -q . "$work/feed.err" && fail "remote: monado-feed: $(cat "$work/feed.err")"
-"$check" avatar "$work/remote-dump.jsonl" --calibrated --head-y 1.0 1.9 || fail "remote driver"
-"$check" body "$work/ref-dump.jsonl" "$work/remote-dump.jsonl" 0.05 || fail "remote driver"
+wait "$probe_pid" || fail "remote: the probe failed on Monado: $(tail -3 "$work/remote-probe.err")"
+if grep -q . "$work/feed.err"; then fail "remote: monado-feed: $(cat "$work/feed.err")"; fi
+"$check" avatar "$work/remote-avatar.jsonl" --calibrated --head-y 1.0 1.9 || fail "remote driver"
+"$check" body "$work/ref-dump.jsonl" "$work/remote-avatar.jsonl" 0.05 || fail "remote driver"
 no_layer_errors "$work/remote-layer.log"
 stop_service
 unset P_OVERRIDE_ACTIVE_CONFIG
@@ -184,18 +180,15 @@ echo "ok: remote driver: the avatar fed through Monado calibrated like the repla
 export SIMULATED_ENABLE=1 SIMULATED_LEFT=simple SIMULATED_RIGHT=simple
 start_service simulated
 layer_off
-"$client" "$client_headless" --profile simple --frames 180 >"$work/sim-plain.jsonl" 2>"$work/sim-plain.err" ||
-	fail "simulated: the client failed without the layer: $(tail -3 "$work/sim-plain.err")"
+"$probe" --profile simple --frames 180 >"$work/sim-plain.jsonl" 2>"$work/sim-plain.err" ||
+	fail "simulated: the probe failed without the layer: $(tail -3 "$work/sim-plain.err")"
 layer_on
-EMBODY_LOG_FILE="$work/sim-layer.log" "$client" "$client_headless" --profile simple --frames 180 \
-	>"$work/sim-layer.jsonl" 2>"$work/sim-layer.err" &
-client_pid=$!
-pids="$pids $client_pid"
-"$dump" --follow --pid "$client_pid" --wait 30 --interval 20 >"$work/sim-dump.jsonl" 2>"$work/sim-dump.err" || true
-wait "$client_pid" || fail "simulated: the client failed with the layer: $(tail -3 "$work/sim-layer.err")"
+EMBODY_LOG_FILE="$work/sim-layer.log" "$probe" --profile simple --frames 180 --avatar "$work/sim-avatar.jsonl" \
+	>"$work/sim-layer.jsonl" 2>"$work/sim-layer.err" ||
+	fail "simulated: the probe failed with the layer: $(tail -3 "$work/sim-layer.err")"
 "$check" same-input "$work/sim-plain.jsonl" "$work/sim-layer.jsonl" 0.001 || fail "simulated devices"
-"$check" avatar "$work/sim-dump.jsonl" --head-y 1.3 1.9 --hand left -0.2 1.3 -0.5 0.3 || fail "simulated devices"
-"$check" avatar "$work/sim-dump.jsonl" --hand right 0.2 1.3 -0.5 0.3 || fail "simulated devices"
+"$check" avatar "$work/sim-avatar.jsonl" --head-y 1.3 1.9 --hand left -0.2 1.3 -0.5 0.3 || fail "simulated devices"
+"$check" avatar "$work/sim-avatar.jsonl" --hand right 0.2 1.3 -0.5 0.3 || fail "simulated devices"
 no_layer_errors "$work/sim-layer.log"
 stop_service
 echo "ok: simulated devices: same application input, plausible skeleton, no layer errors"
