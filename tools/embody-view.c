@@ -268,6 +268,13 @@ int main(int argc, char **argv)
 		fprintf(stderr, "embody-view: unexpected argument '%s'\n%s", argv[optind], usage);
 		return EXIT_USAGE;
 	}
+	/* cairo images are at most 32767 pixels high */
+	long strip_max = 32767 / EBT_VIEW_ROW_HEIGHT;
+	if (!o.sequence && o.frames > strip_max) {
+		fprintf(stderr, "embody-view: a strip holds at most %ld frames; use --sequence for %ld\n", strip_max,
+			o.frames);
+		return EXIT_USAGE;
+	}
 	if (o.input != NULL && o.pid > 0) {
 		fprintf(stderr, "embody-view: --input and --pid are two different sources; give one\n");
 		return EXIT_USAGE;

@@ -367,6 +367,10 @@ static void test_view_draws_a_dumped_frame_a_live_block_and_a_strip(void **state
 	r = run((char *[]){ (char *)view_exe, "--format", "gif", NULL });
 	assert_int_equal(r.exit_code, 1);
 	run_free(&r);
+	r = run((char *[]){ (char *)view_exe, "--input", turning, "--frames", "80", "-o", out_dir, NULL });
+	assert_int_equal(r.exit_code, 1);
+	assert_non_null(strstr(r.err, "use --sequence"));
+	run_free(&r);
 }
 
 int main(int argc, char **argv)
