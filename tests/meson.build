@@ -132,6 +132,9 @@ replay_env.set('XR_ENABLE_API_LAYERS', '')
 replay_env.set('LSAN_OPTIONS',
   'suppressions=' + meson.current_source_dir() / 'replay/lsan.supp' + ':print_suppressions=0')
 replay_make_trace = files('replay/make_trace.c')
+# the synthetic test trace as a file: build/tests/make_trace OUT.json [FRAMES [RATE]]
+executable('make_trace', replay_make_trace, 'replay/make_trace_main.c',
+  dependencies: [embody_trace_dep])
 test('replay_runtime', executable('test_replay_runtime', 'replay/test_runtime.c',
     replay_make_trace,
     dependencies: [embody_trace_dep, openxr_loader_dep, cglm_dep, cmocka_dep]),
