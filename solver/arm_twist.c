@@ -60,17 +60,3 @@ void eb_arm_twist_share(eb_side side, versor twist, versor out_share)
 	glm_quat_init(half_thumb_up, axis[0] * sign * sin_22_5, 0.0f, 0.0f, cos_22_5);
 	glm_quat_mul(half_thumb_up, from_thumb_up, out_share);
 }
-
-void eb_arm_twist_forearm(eb_side side, versor lower, versor hand, versor out_lower)
-{
-	vec3 axis;
-	versor lower_inv, local, swing, twist, share;
-
-	eb_arm_rest_axis(side, axis);
-	glm_quat_conjugate(lower, lower_inv);
-	glm_quat_mul(lower_inv, hand, local);
-	eb_swing_twist(local, axis, swing, twist);
-	eb_arm_twist_share(side, twist, share);
-	glm_quat_mul(lower, share, out_lower);
-	glm_quat_normalize(out_lower);
-}
