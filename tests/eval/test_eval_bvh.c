@@ -243,6 +243,60 @@ static void malformed_and_unmappable_files_are_refused(void **state)
 	assert_non_null(strstr(err, "/nonexistent/clip.bvh"));
 }
 
+static void a_map_names_what_the_presets_cannot(void **state)
+{
+	(void)state;
+	synth_options o;
+	synth_defaults_long(&o);
+	char *good = synth_bvh(&o);
+	char *renamed = replace(good, "LeftArm", "LeftBicep");
+	char *good_path = write_temp(good), *renamed_path = write_temp(renamed);
+	char *map_path = write_temp("{\"left_upper_arm\": \"LeftBicep\"}");
+	char why[512];
+	ebt_eval_clip a, b;
+	assert_true(ebt_eval_clip_load(good_path, NULL, 90.0, &a, why, sizeof(why)));
+	if (!ebt_eval_clip_load(renamed_path, map_path, 90.0, &b, why, sizeof(why)))
+		fail_msg("%s", why);
+	ebt_eval_result ra, rb;
+	run(&a, false, &ra);
+	run(&b, false, &rb);
+	for (int m = 0; m < EBT_EVAL_METRIC_COUNT; m++)
+		assert_float_equal(ra.summary.stats[m].mean, rb.summary.stats[m].mean, 1e-6);
+	ebt_eval_result_fini(&ra);
+	ebt_eval_result_fini(&rb);
+	ebt_eval_clip_fini(&a);
+	ebt_eval_clip_fini(&b);
+
+	/* a map naming a joint the file lacks is refused */
+	char *bad_map = write_temp("{\"left_upper_arm\": \"NoSuchJoint\"}");
+	assert_false(ebt_eval_clip_load(renamed_path, bad_map, 90.0, &b, why, sizeof(why)));
+	assert_non_null(strstr(why, "NoSuchJoint"));
+	const char *paths[] = {good_path, renamed_path, map_path, bad_map};
+	for (int i = 0; i < 4; i++) {
+		unlink(paths[i]);
+		free((char *)paths[i]);
+	}
+	free(good);
+	free(renamed);
+}
+
+static void bad_options_are_refused(void **state)
+{
+	(void)state;
+	static char out[1 << 16], err[4096];
+	const char *unknown_solver[] = {"--solver", "jacobian", NULL};
+	assert_int_equal(run_exe_with("x.bvh", unknown_solver, out, sizeof(out), err, sizeof(err)), 2);
+	assert_non_null(strstr(err, "jacobian"));
+	assert_string_equal(out, "");
+	const char *bad_rate[] = {"--rate", "fast", NULL};
+	assert_int_equal(run_exe_with("x.bvh", bad_rate, out, sizeof(out), err, sizeof(err)), 2);
+	assert_non_null(strstr(err, "--rate"));
+	const char *missing[] = {"--json", NULL};
+	/* "--json x.bvh": the file is taken as the JSON path, no clip is left */
+	assert_int_equal(run_exe_with("x.bvh", missing, out, sizeof(out), err, sizeof(err)), 2);
+	assert_string_equal(out, "");
+}
+
 static bool is_png(const char *path)
 {
 	unsigned char sig[8] = {0};
@@ -324,6 +378,8 @@ int main(int argc, char **argv)
 		cmocka_unit_test(every_style_scores_the_same),
 		cmocka_unit_test(malformed_and_unmappable_files_are_refused),
 		cmocka_unit_test(json_and_plots_are_written),
+		cmocka_unit_test(a_map_names_what_the_presets_cannot),
+		cmocka_unit_test(bad_options_are_refused),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
