@@ -213,7 +213,7 @@ static void test_dump_follow_goes_on_after_a_restart(void **state)
 	ebl_shm_writer_destroy(w);
 	nanosleep(&tick, NULL);
 	w = create_writer();
-	n = 100;
+	n = 1000; /* the new block's frames carry times from frame 1001 on */
 	for (int i = 0; i < 2000 && !exited(dump); i++) {
 		nanosleep(&tick, NULL);
 		publish(w, ++n);
@@ -221,20 +221,19 @@ static void test_dump_follow_goes_on_after_a_restart(void **state)
 	run_result r = finish(dump);
 	assert_int_equal(r.exit_code, 0);
 	assert_non_null(strstr(r.err, "is gone; waiting"));
-	int lines = 0;
-	bool restarted = false;
-	uint64_t last = 0;
+	int lines = 0, from_first = 0, from_second = 0;
 	for (char *line = strtok(r.out, "\n"); line != NULL; line = strtok(NULL, "\n"), lines++) {
 		cJSON *json = cJSON_Parse(line);
 		assert_non_null(json);
-		uint64_t frame = (uint64_t)cJSON_GetObjectItem(json, "frame")->valuedouble;
-		if (lines > 0 && frame < last)
-			restarted = true; /* the new block counts from 1 again */
-		last = frame;
+		double time = cJSON_GetObjectItem(json, "time")->valuedouble;
+		if (time > 1000.0 * 11111111)
+			from_second++;
+		else
+			from_first++;
 		cJSON_Delete(json);
 	}
 	assert_int_equal(lines, 6);
-	assert_true(restarted);
+	assert_true(from_first >= 2 && from_second >= 1);
 	run_free(&r);
 	ebl_shm_writer_destroy(w);
 }
