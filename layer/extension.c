@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "avatar_bridge.h"
+#include "handle_table.h"
 #include "hooks.h"
 #include "log.h"
 
@@ -13,31 +14,17 @@
 /* Tracker handles carry a tag so that stray values are not mistaken for ours. */
 #define EBL_TRACKER_TAG 0xEB0D000000000000ull
 
-static pthread_mutex_t tracker_mutex = PTHREAD_MUTEX_INITIALIZER;
-static _Atomic uint64_t tracker_keys[EBL_MAX_TRACKERS];
-static ebl_session *tracker_sessions[EBL_MAX_TRACKERS];
-static uint64_t tracker_serial;
+/* Tracker handle -> its session. */
+EBL_HANDLE_TABLE(trackers, EBL_MAX_TRACKERS);
+static _Atomic uint64_t tracker_serial;
 
-static ebl_session *find_tracker(XrAvatarTrackerEMBODYX tracker, int *out_slot)
+static ebl_session *find_tracker(XrAvatarTrackerEMBODYX tracker)
 {
-	uint64_t key = (uint64_t)(uintptr_t)tracker;
-	if (key == 0)
-		return NULL;
-	for (int i = 0; i < EBL_MAX_TRACKERS; i++) {
-		if (atomic_load_explicit(&tracker_keys[i], memory_order_acquire) == key) {
-			if (out_slot)
-				*out_slot = i;
-			return tracker_sessions[i];
-		}
-	}
-	return NULL;
+	return ebl_handle_table_find(&trackers, (uint64_t)(uintptr_t)tracker);
 }
 
-static void remove_tracker_slot(int slot)
+static void tracker_gone(ebl_session *session)
 {
-	ebl_session *session = tracker_sessions[slot];
-	atomic_store(&tracker_keys[slot], 0);
-	tracker_sessions[slot] = NULL;
 	pthread_mutex_lock(&session->lock);
 	session->tracker_count--;
 	if (session->tracker_count == 0)
@@ -55,54 +42,45 @@ XrResult XRAPI_CALL ebl_xrCreateAvatarTrackerEMBODYX(XrSession session, const Xr
 		return XR_ERROR_FUNCTION_UNSUPPORTED;
 	if (!info || info->type != XR_TYPE_AVATAR_TRACKER_CREATE_INFO_EMBODYX || !tracker)
 		return XR_ERROR_VALIDATION_FAILURE;
-	pthread_mutex_lock(&tracker_mutex);
-	int slot = -1;
-	for (int i = 0; i < EBL_MAX_TRACKERS && slot < 0; i++) {
-		if (atomic_load(&tracker_keys[i]) == 0)
-			slot = i;
-	}
-	if (slot < 0) {
-		pthread_mutex_unlock(&tracker_mutex);
-		return XR_ERROR_LIMIT_REACHED;
-	}
-	uint64_t key = EBL_TRACKER_TAG | ++tracker_serial;
-	tracker_sessions[slot] = record;
+	uint64_t key = EBL_TRACKER_TAG | (atomic_fetch_add(&tracker_serial, 1) + 1);
 	pthread_mutex_lock(&record->lock);
 	record->tracker_count++;
 	pthread_mutex_unlock(&record->lock);
-	atomic_store(&tracker_keys[slot], key);
-	pthread_mutex_unlock(&tracker_mutex);
+	if (!ebl_handle_table_add(&trackers, key, record)) {
+		tracker_gone(record);
+		return XR_ERROR_LIMIT_REACHED;
+	}
 	*tracker = (XrAvatarTrackerEMBODYX)(uintptr_t)key;
 	return XR_SUCCESS;
 }
 
 XrResult XRAPI_CALL ebl_xrDestroyAvatarTrackerEMBODYX(XrAvatarTrackerEMBODYX tracker)
 {
-	pthread_mutex_lock(&tracker_mutex);
-	int slot;
-	ebl_session *session = find_tracker(tracker, &slot);
-	if (session)
-		remove_tracker_slot(slot);
-	pthread_mutex_unlock(&tracker_mutex);
-	return session ? XR_SUCCESS : XR_ERROR_HANDLE_INVALID;
+	ebl_session *session = ebl_handle_table_take(&trackers, (uint64_t)(uintptr_t)tracker);
+	if (!session)
+		return XR_ERROR_HANDLE_INVALID;
+	tracker_gone(session);
+	return XR_SUCCESS;
 }
 
 void ebl_trackers_release(ebl_session *session)
 {
-	pthread_mutex_lock(&tracker_mutex);
-	for (int i = 0; i < EBL_MAX_TRACKERS; i++) {
-		if (atomic_load(&tracker_keys[i]) != 0 && tracker_sessions[i] == session)
-			remove_tracker_slot(i);
+	int cursor = 0;
+	uint64_t key;
+	ebl_session *owner;
+	while ((owner = ebl_handle_table_next(&trackers, &cursor, &key))) {
+		if (owner == session && ebl_handle_table_take(&trackers, key))
+			tracker_gone(session);
 	}
-	pthread_mutex_unlock(&tracker_mutex);
 }
 
 XrAvatarTrackerEMBODYX ebl_tracker_of_session(const ebl_session *session)
 {
-	uint64_t oldest = 0;
-	for (int i = 0; i < EBL_MAX_TRACKERS; i++) {
-		uint64_t key = atomic_load(&tracker_keys[i]);
-		if (key != 0 && tracker_sessions[i] == session && (oldest == 0 || key < oldest))
+	uint64_t oldest = 0, key;
+	int cursor = 0;
+	ebl_session *owner;
+	while ((owner = ebl_handle_table_next(&trackers, &cursor, &key))) {
+		if (owner == session && (oldest == 0 || key < oldest))
 			oldest = key;
 	}
 	return (XrAvatarTrackerEMBODYX)(uintptr_t)oldest;
@@ -122,7 +100,7 @@ XrResult XRAPI_CALL ebl_xrLocateAvatarJointsEMBODYX(XrAvatarTrackerEMBODYX track
                                                     const XrAvatarJointsLocateInfoEMBODYX *info,
                                                     XrAvatarJointLocationsEMBODYX *locations)
 {
-	ebl_session *session = find_tracker(tracker, NULL);
+	ebl_session *session = find_tracker(tracker);
 	if (!session)
 		return XR_ERROR_HANDLE_INVALID;
 	if (!info || info->type != XR_TYPE_AVATAR_JOINTS_LOCATE_INFO_EMBODYX || !locations ||
@@ -179,7 +157,7 @@ XrResult XRAPI_CALL ebl_xrLocateAvatarJointsEMBODYX(XrAvatarTrackerEMBODYX track
 
 XrResult XRAPI_CALL ebl_xrGetAvatarSkeletonEMBODYX(XrAvatarTrackerEMBODYX tracker, XrAvatarSkeletonEMBODYX *skeleton)
 {
-	ebl_session *session = find_tracker(tracker, NULL);
+	ebl_session *session = find_tracker(tracker);
 	if (!session)
 		return XR_ERROR_HANDLE_INVALID;
 	if (!skeleton || skeleton->type != XR_TYPE_AVATAR_SKELETON_EMBODYX ||
@@ -207,7 +185,7 @@ static bool body_value_ok(float value)
 XrResult XRAPI_CALL ebl_xrRequestAvatarCalibrationEMBODYX(XrAvatarTrackerEMBODYX tracker,
                                                           const XrAvatarCalibrationRequestEMBODYX *request)
 {
-	ebl_session *session = find_tracker(tracker, NULL);
+	ebl_session *session = find_tracker(tracker);
 	if (!session)
 		return XR_ERROR_HANDLE_INVALID;
 	if (!request || request->type != XR_TYPE_AVATAR_CALIBRATION_REQUEST_EMBODYX ||

@@ -1,13 +1,12 @@
 #include "instance.h"
 
-#include <pthread.h>
 #include <stdatomic.h>
 #include <stdint.h>
 #include <stdlib.h>
 
-static pthread_mutex_t instance_mutex = PTHREAD_MUTEX_INITIALIZER;
-static _Atomic uint64_t instance_keys[EBL_MAX_INSTANCES];
-static ebl_instance *_Atomic instance_records[EBL_MAX_INSTANCES];
+#include "handle_table.h"
+
+EBL_HANDLE_TABLE(instances, EBL_MAX_INSTANCES);
 static _Atomic(PFN_xrGetInstanceProcAddr) fallback_gipa;
 
 ebl_instance *ebl_instance_add(XrInstance handle)
@@ -16,18 +15,7 @@ ebl_instance *ebl_instance_add(XrInstance handle)
 	if (!instance)
 		return NULL;
 	instance->handle = handle;
-	pthread_mutex_lock(&instance_mutex);
-	int slot = -1;
-	for (int i = 0; i < EBL_MAX_INSTANCES && slot < 0; i++) {
-		if (atomic_load(&instance_records[i]) == NULL)
-			slot = i;
-	}
-	if (slot >= 0) {
-		atomic_store(&instance_records[slot], instance);
-		atomic_store(&instance_keys[slot], (uint64_t)(uintptr_t)handle);
-	}
-	pthread_mutex_unlock(&instance_mutex);
-	if (slot < 0) {
+	if (!ebl_handle_table_add(&instances, (uint64_t)(uintptr_t)handle, instance)) {
 		free(instance);
 		return NULL;
 	}
@@ -36,37 +24,20 @@ ebl_instance *ebl_instance_add(XrInstance handle)
 
 ebl_instance *ebl_instance_find(XrInstance handle)
 {
-	if (handle == XR_NULL_HANDLE)
-		return NULL;
-	for (int i = 0; i < EBL_MAX_INSTANCES; i++) {
-		if (atomic_load_explicit(&instance_keys[i], memory_order_acquire) == (uint64_t)(uintptr_t)handle)
-			return atomic_load_explicit(&instance_records[i], memory_order_relaxed);
-	}
-	return NULL;
+	return ebl_handle_table_find(&instances, (uint64_t)(uintptr_t)handle);
 }
 
 ebl_instance *ebl_instance_any(void)
 {
-	for (int i = 0; i < EBL_MAX_INSTANCES; i++) {
-		ebl_instance *instance = atomic_load(&instance_records[i]);
-		if (instance)
-			return instance;
-	}
-	return NULL;
+	int cursor = 0;
+	return ebl_handle_table_next(&instances, &cursor, NULL);
 }
 
 void ebl_instance_remove(ebl_instance *instance)
 {
 	if (!instance)
 		return;
-	pthread_mutex_lock(&instance_mutex);
-	for (int i = 0; i < EBL_MAX_INSTANCES; i++) {
-		if (atomic_load(&instance_records[i]) == instance) {
-			atomic_store(&instance_keys[i], 0);
-			atomic_store(&instance_records[i], NULL);
-		}
-	}
-	pthread_mutex_unlock(&instance_mutex);
+	ebl_handle_table_take(&instances, (uint64_t)(uintptr_t)instance->handle);
 	free(instance);
 }
 

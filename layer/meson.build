@@ -38,6 +38,7 @@ layer_sources = files(
   'avatar_step.c',
   'dispatch.c',
   'extension.c',
+  'handle_table.c',
   'hook_actions.c',
   'hook_events.c',
   'hook_frame.c',
