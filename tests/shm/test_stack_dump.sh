@@ -28,7 +28,7 @@ export EMBODY_REPLAY_TRACE=$work/walk.json
 "$client" --frames 360 >"$work/client.jsonl" 2>"$work/client.err" &
 client_pid=$!
 "$dump" --once --pid "$client_pid" --wait 10 >"$work/once.jsonl" 2>"$work/dump.err" ||
-	fail "embody-dump --once exited $?: $(cat "$work/dump.err")"
+	fail "embody-dump --once exited $?: $(cat "$work/dump.err"); the client said: $(grep -v 'does not appear to exist' "$work/client.err" | tail -5)"
 line=$(cat "$work/once.jsonl")
 [ "$(grep -c . "$work/once.jsonl")" -eq 1 ] || fail "--once printed $(grep -c . "$work/once.jsonl") lines"
 [ "$(grep -o '"name":' <<<"$line" | wc -l)" -eq 14 ] || fail "expected 14 joints: $line"
