@@ -28,6 +28,7 @@ void ebl_instance_start(ebl_instance *instance, const XrInstanceCreateInfo *info
 		return;
 	}
 	ebl_actions_init(instance);
+	ebl_profile_saver_start();
 }
 
 XrResult XRAPI_CALL ebl_xrDestroyInstance(XrInstance instance)
@@ -44,7 +45,7 @@ XrResult XRAPI_CALL ebl_xrDestroyInstance(XrInstance instance)
 	ebl_session *session;
 	while ((session = ebl_session_of_instance(record, &cursor)))
 		ebl_session_release(session);
-	ebl_profile_saver_flush();
+	ebl_profile_saver_stop();
 	/* The runtime destroys the action set with the instance. */
 	PFN_xrDestroyInstance destroy = record->next.DestroyInstance;
 	ebl_instance_remove(record);

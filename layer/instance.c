@@ -43,8 +43,7 @@ void ebl_instance_remove(ebl_instance *instance)
 
 void ebl_instance_set_fallback_gipa(PFN_xrGetInstanceProcAddr gipa)
 {
-	PFN_xrGetInstanceProcAddr expected = NULL;
-	atomic_compare_exchange_strong(&fallback_gipa, &expected, gipa);
+	atomic_store(&fallback_gipa, gipa);
 }
 
 PFN_xrGetInstanceProcAddr ebl_instance_fallback_gipa(void)

@@ -51,7 +51,7 @@ ebl_instance *ebl_instance_any(void);
 /* Unregisters and frees. */
 void ebl_instance_remove(ebl_instance *instance);
 
-/* The first next-layer xrGetInstanceProcAddr seen, for calls on unknown instances. */
+/* The latest next-layer xrGetInstanceProcAddr seen, for calls on unknown instances. */
 void ebl_instance_set_fallback_gipa(PFN_xrGetInstanceProcAddr gipa);
 PFN_xrGetInstanceProcAddr ebl_instance_fallback_gipa(void);
 

@@ -5,10 +5,14 @@
 
 #include "profile.h"
 
+/* Starts the thread (at instance start, so that no frame call has to). */
+void ebl_profile_saver_start(void);
 /* Queues `profile` for saving at the default path (a newer request replaces
- * one not yet written). Takes a mutex for a copy; never waits on the disk. */
+ * one not yet written; the thread is started if it is not running). Takes a
+ * mutex for a copy; never waits on the disk. */
 void ebl_profile_saver_request(const ebl_profile *profile);
-/* Waits (at most about a second) until every queued profile is written. */
-void ebl_profile_saver_flush(void);
+/* Writes what is queued and ends the thread (joined: the loader may unload
+ * the layer once xrDestroyInstance returns, and no thread may still run in it). */
+void ebl_profile_saver_stop(void);
 
 #endif
