@@ -19,9 +19,20 @@ void eb_arm_solver_init(eb_arm_solver_state *state)
 	eb_arm_chain_rest(&state->output);
 }
 
+/* Positions beyond this (metres from the origin) are rejected: their squares
+ * would overflow a float. */
+#define EB_ARM_MAX_COORDINATE 1e5f
+#define EB_ARM_MAX_LENGTH 100.0f
+
 static bool finite3(const float *v)
 {
 	return isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]);
+}
+
+static bool position_ok(const float *v)
+{
+	return finite3(v) && fabsf(v[0]) <= EB_ARM_MAX_COORDINATE && fabsf(v[1]) <= EB_ARM_MAX_COORDINATE &&
+	       fabsf(v[2]) <= EB_ARM_MAX_COORDINATE;
 }
 
 static bool usable_quat(const float *q, versor out_q)
@@ -31,7 +42,7 @@ static bool usable_quat(const float *q, versor out_q)
 	if (!finite3(q) || !isfinite(q[3]))
 		return false;
 	norm = sqrtf(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-	if (!(norm > 1e-6f))
+	if (!(norm > 1e-6f) || !isfinite(norm))
 		return false;
 	glm_vec4_scale((float *)q, 1.0f / norm, out_q);
 	return true;
@@ -41,10 +52,10 @@ static bool usable_quat(const float *q, versor out_q)
 static bool sanitize_goal(const eb_arm_goal *goal, eb_arm_goal *out_goal)
 {
 	*out_goal = *goal;
-	if (!finite3(goal->shoulder) || !finite3(goal->wrist) || !finite3(goal->pole))
+	if (!position_ok(goal->shoulder) || !position_ok(goal->wrist) || !position_ok(goal->pole))
 		return false;
 	if (!(goal->upper_length > 0.0f) || !(goal->lower_length > 0.0f) ||
-	    !isfinite(goal->upper_length) || !isfinite(goal->lower_length))
+	    !(goal->upper_length <= EB_ARM_MAX_LENGTH) || !(goal->lower_length <= EB_ARM_MAX_LENGTH))
 		return false;
 	if (goal->side != EB_SIDE_LEFT && goal->side != EB_SIDE_RIGHT)
 		return false;

@@ -216,9 +216,96 @@ static void test_bad_goal_holds_the_last_pose(void **unused)
 	}
 }
 
+static float hostile_float(ik_rng *rng)
+{
+	static const float specials[] = {NAN, INFINITY, -INFINITY, 0.0f, -0.0f, 1e30f, -1e30f,
+	                                 1e-30f, 3.4e38f, 1.0f, -1.0f};
+	float r = ik_uniform(rng, 0.0f, 1.0f);
+
+	if (r < 0.1f)
+		return specials[(int)(ik_uniform(rng, 0.0f, 10.999f))];
+	if (r < 0.2f)
+		return ik_uniform(rng, -1e6f, 1e6f);
+	return ik_uniform(rng, -2.0f, 2.0f);
+}
+
+/* Garbage in every field of the goal, the parameters and dt, switching
+ * solvers at random: never a NaN, never a bone of the wrong length. */
+static void test_hostile_input_never_gives_nan(void **unused)
+{
+	ik_rng rng = {0xBADu};
+	eb_arm_solver_state arm;
+	long held = 0;
+
+	(void)unused;
+	eb_arm_solver_init(&arm);
+	for (int i = 0; i < 200000; i++) {
+		eb_arm_goal goal;
+		eb_arm_params params = ik_params();
+		eb_arm_pose pose;
+		float *fields[] = {goal.shoulder, goal.torso, goal.wrist, goal.hand, goal.pole};
+		const int sizes[] = {3, 4, 3, 4, 3};
+		float dt = 1.0f / 90.0f;
+		bool sane;
+
+		ik_goal_init(i & 1, &goal);
+		for (int f = 0; f < 5; f++)
+			for (int k = 0; k < sizes[f]; k++)
+				if (ik_uniform(&rng, 0.0f, 1.0f) < 0.05f)
+					fields[f][k] = hostile_float(&rng);
+		if (ik_uniform(&rng, 0.0f, 1.0f) < 0.05f)
+			goal.upper_length = hostile_float(&rng);
+		if (ik_uniform(&rng, 0.0f, 1.0f) < 0.05f)
+			goal.lower_length = hostile_float(&rng);
+		if (ik_uniform(&rng, 0.0f, 1.0f) < 0.05f)
+			goal.side = (eb_side)(int)ik_uniform(&rng, -3.0f, 5.0f);
+		if (ik_uniform(&rng, 0.0f, 1.0f) < 0.05f) {
+			float n = hostile_float(&rng);
+			/* (a float cast to int must be in range) */
+			params.max_iterations = isfinite(n) ? (int)glm_clamp(n, -1e9f, 1e9f) : 0;
+		}
+		if (ik_uniform(&rng, 0.0f, 1.0f) < 0.05f)
+			params.tolerance = hostile_float(&rng);
+		if (ik_uniform(&rng, 0.0f, 1.0f) < 0.05f)
+			params.ccd_damping_seconds = hostile_float(&rng);
+		if (ik_uniform(&rng, 0.0f, 1.0f) < 0.05f)
+			params.blend_seconds = hostile_float(&rng);
+		if (ik_uniform(&rng, 0.0f, 1.0f) < 0.05f)
+			dt = hostile_float(&rng);
+		/* keep huge-but-finite iteration counts from making the test slow */
+		if (params.max_iterations > 50)
+			params.max_iterations = 50;
+		eb_arm_solver_step(&arm, (eb_arm_solver_kind)(int)ik_uniform(&rng, 0.0f, 3.999f), &goal, &params,
+		                   dt, &pose);
+		if (!ik_pose_finite(&pose))
+			print_error("NaN from shoulder %g %g %g torso %g %g %g %g wrist %g %g %g hand %g %g %g %g "
+			            "pole %g %g %g lengths %g %g side %d params %d %g %g %g dt %g\n",
+			            goal.shoulder[0], goal.shoulder[1], goal.shoulder[2], goal.torso[0], goal.torso[1],
+			            goal.torso[2], goal.torso[3], goal.wrist[0], goal.wrist[1], goal.wrist[2],
+			            goal.hand[0], goal.hand[1], goal.hand[2], goal.hand[3], goal.pole[0], goal.pole[1],
+			            goal.pole[2], goal.upper_length, goal.lower_length, goal.side, params.max_iterations,
+			            params.tolerance, params.ccd_damping_seconds, params.blend_seconds, dt);
+		assert_true(ik_pose_finite(&pose));
+		sane = isfinite(goal.upper_length) && isfinite(goal.lower_length) && goal.upper_length > 0.0f &&
+		       goal.lower_length > 0.0f && goal.upper_length < 10.0f && goal.lower_length < 10.0f &&
+		       (goal.side == EB_SIDE_LEFT || goal.side == EB_SIDE_RIGHT) &&
+		       fabsf(goal.wrist[0]) + fabsf(goal.wrist[1]) + fabsf(goal.wrist[2]) < 1e5f &&
+		       fabsf(goal.pole[0]) + fabsf(goal.pole[1]) + fabsf(goal.pole[2]) < 1e5f &&
+		       fabsf(goal.shoulder[0]) + fabsf(goal.shoulder[1]) + fabsf(goal.shoulder[2]) < 100.0f;
+		/* (goals the solver takes: positions within 100 km, bones up to 100 m; a
+		 * shoulder within 100 m keeps float precision for the length check) */
+		if (sane)
+			assert_true(ik_bone_length_error(&goal, &pose) < 1e-4f);
+		else
+			held++;
+	}
+	printf("hostile input: 200000 steps, %ld with an unusable goal held the last pose, no NaN\n", held);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_hostile_input_never_gives_nan),
 		cmocka_unit_test(test_switch_fades_without_pop),
 		cmocka_unit_test(test_switch_during_a_fade_is_continuous),
 		cmocka_unit_test(test_bad_goal_holds_the_last_pose),
