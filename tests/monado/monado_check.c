@@ -4,7 +4,8 @@
  *   monado_check avatar DUMP [--calibrated] [--head-y MIN MAX] [--hand SIDE X Y Z R]
  *       the layer's published avatar: active at some point, 14 finite joints,
  *       bone lengths that stay put while the skeleton does, and optionally a
- *       finished calibration, a head height and a hand near a point (STAGE)
+ *       calibration finished during the run ("complete" seen), a head height
+ *       and a hand near a point (STAGE)
  *   monado_check body REFERENCE DUMP TOLERANCE
  *       the body calibrated in DUMP is within TOLERANCE metres of REFERENCE's
  *   monado_check same-input WITHOUT WITH TOLERANCE
@@ -201,7 +202,8 @@ static int check_avatar(int argc, char **argv)
 		if (!cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(l.items[i], "active")))
 			continue;
 		active++;
-		calibrated = calibrated || is_calibrated(string_of(l.items[i], "calibration_state"));
+		/* "complete" is only ever a calibration of this run, never a saved profile */
+		calibrated = calibrated || strcmp(string_of(l.items[i], "calibration_state"), "complete") == 0;
 		const cJSON *changed = cJSON_GetObjectItemCaseSensitive(l.items[i], "skeleton_changed");
 		double skeleton = cJSON_IsNumber(changed) ? changed->valuedouble : -1;
 		for (size_t b = 0; b < BONES; b++) {

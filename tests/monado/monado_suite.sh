@@ -96,18 +96,21 @@ trap 'stop_all; rm -rf "$work"' EXIT INT TERM
 
 export XDG_RUNTIME_DIR="$work/run"    # Monado's IPC socket, away from a running service
 export XDG_CONFIG_HOME="$work/config" # Monado's config_v0.json; no embody config
-export XDG_STATE_HOME="$work/state"   # no saved embody profile
+# Each run gets its own XDG_STATE_HOME: a profile the layer saved after one
+# calibration must not make the next run look calibrated.
 export XR_API_LAYER_PATH="$manifests"
 export EMBODY_LOG=info
 unset EMBODY_CONFIG
-mkdir -p "$XDG_RUNTIME_DIR" "$XDG_CONFIG_HOME/monado" "$XDG_STATE_HOME"
+mkdir -p "$XDG_RUNTIME_DIR" "$XDG_CONFIG_HOME/monado" "$work/ref-state" "$work/remote-state" \
+	"$work/sim-state"
 chmod 700 "$XDG_RUNTIME_DIR"
 layer_on() { export XR_ENABLE_API_LAYERS=XR_APILAYER_NOVENDOR_embody; }
 layer_off() { unset XR_ENABLE_API_LAYERS; }
 
 # 3. Reference on the replay runtime (real-time pacing, 90 Hz, 7 s).
 layer_on
-XR_RUNTIME_JSON="$replay" EMBODY_REPLAY_TRACE="$trace" EMBODY_LOG_FILE="$work/ref-layer.log" \
+XDG_STATE_HOME="$work/ref-state" XR_RUNTIME_JSON="$replay" EMBODY_REPLAY_TRACE="$trace" \
+	EMBODY_LOG_FILE="$work/ref-layer.log" \
 	"$client" --frames 630 >"$work/ref-client.jsonl" 2>"$work/ref-client.err" &
 ref_pid=$!
 pids="$pids $ref_pid"
@@ -155,7 +158,7 @@ printf '{"remote": {"version": 0, "port": 4242, "view_count": 2}}\n' \
 export P_OVERRIDE_ACTIVE_CONFIG=remote
 start_service remote
 layer_on
-EMBODY_LOG_FILE="$work/remote-layer.log" "$probe" --frames 900 --avatar "$work/remote-avatar.jsonl" \
+XDG_STATE_HOME="$work/remote-state" EMBODY_LOG_FILE="$work/remote-layer.log" "$probe" --frames 900 --avatar "$work/remote-avatar.jsonl" \
 	>"$work/remote-probe.jsonl" 2>"$work/remote-probe.err" &
 probe_pid=$!
 pids="$pids $probe_pid"
@@ -166,9 +169,10 @@ until grep -q '"frame":' "$work/remote-probe.jsonl" 2>/dev/null; do
 	sleep 0.1
 done
 "$feeder" "$trace" --port 4242 --wait 10 >"$work/feed.out" 2>"$work/feed.err" &
-pids="$pids $!"
+feeder_pid=$!
+pids="$pids $feeder_pid"
 wait "$probe_pid" || fail "remote: the probe failed on Monado: $(tail -3 "$work/remote-probe.err")"
-if grep -q . "$work/feed.err"; then fail "remote: monado-feed: $(cat "$work/feed.err")"; fi
+wait "$feeder_pid" || fail "remote: monado-feed: $(cat "$work/feed.err")"
 "$check" avatar "$work/remote-avatar.jsonl" --calibrated --head-y 1.0 1.9 || fail "remote driver"
 "$check" body "$work/ref-dump.jsonl" "$work/remote-avatar.jsonl" 0.05 || fail "remote driver"
 no_layer_errors "$work/remote-layer.log"
@@ -180,10 +184,10 @@ echo "ok: remote driver: the avatar fed through Monado calibrated like the repla
 export SIMULATED_ENABLE=1 SIMULATED_LEFT=simple SIMULATED_RIGHT=simple
 start_service simulated
 layer_off
-"$probe" --profile simple --frames 180 >"$work/sim-plain.jsonl" 2>"$work/sim-plain.err" ||
+XDG_STATE_HOME="$work/sim-state" "$probe" --profile simple --frames 180 >"$work/sim-plain.jsonl" 2>"$work/sim-plain.err" ||
 	fail "simulated: the probe failed without the layer: $(tail -3 "$work/sim-plain.err")"
 layer_on
-EMBODY_LOG_FILE="$work/sim-layer.log" "$probe" --profile simple --frames 180 --avatar "$work/sim-avatar.jsonl" \
+XDG_STATE_HOME="$work/sim-state" EMBODY_LOG_FILE="$work/sim-layer.log" "$probe" --profile simple --frames 180 --avatar "$work/sim-avatar.jsonl" \
 	>"$work/sim-layer.jsonl" 2>"$work/sim-layer.err" ||
 	fail "simulated: the probe failed with the layer: $(tail -3 "$work/sim-layer.err")"
 "$check" same-input "$work/sim-plain.jsonl" "$work/sim-layer.jsonl" 0.001 || fail "simulated devices"
