@@ -19,6 +19,7 @@
 #include <string.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <cmocka.h>
@@ -423,6 +424,42 @@ static void test_hub_that_breaks_off(void **unused)
 	}
 }
 
+/* --wait: the feeder started before Monado keeps trying until the hub listens. */
+static void test_waits_for_the_hub(void **unused)
+{
+	(void)unused;
+	uint16_t port;
+	int listener = listen_loopback(&port);
+	close(listener); /* nobody listens on it yet */
+	char port_text[16];
+	snprintf(port_text, sizeof(port_text), "%u", (unsigned)port);
+	const char *argv[] = {g_feeder, g_trace_path, "--port", port_text, "--wait", "20", NULL};
+	child c = spawn(argv);
+	struct timespec pause = {0, 300 * 1000 * 1000};
+	nanosleep(&pause, NULL); /* let it be refused a few times */
+	listener = socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+	int one = 1;
+	setsockopt(listener, SOL_SOCKET, SO_REUSEADDR, &one, sizeof(one));
+	struct sockaddr_in a = {.sin_family = AF_INET, .sin_port = htons(port)};
+	a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+	assert_int_equal(bind(listener, (struct sockaddr *)&a, sizeof(a)), 0);
+	assert_int_equal(listen(listener, 1), 0);
+	int conn = accept_within(listener);
+	greet(conn, "mndrmt3\0");
+	eb_pose head;
+	memcpy(head.orientation, HUB_HEAD, sizeof(head.orientation));
+	memcpy(head.position, HUB_HEAD + 4, sizeof(head.position));
+	for (size_t i = 0; i < FRAMES; i++) {
+		uint8_t packet[PACKET];
+		assert_true(read_exactly(conn, packet, sizeof(packet)));
+		expect_packet(packet, i, &head);
+	}
+	char err[1024];
+	assert_int_equal(finish(&c, err, sizeof(err)), 0);
+	close(conn);
+	close(listener);
+}
+
 static void test_no_hub(void **unused)
 {
 	(void)unused;
@@ -501,6 +538,7 @@ int main(int argc, char **argv)
 		cmocka_unit_test(test_refuses_other_addresses),
 		cmocka_unit_test(test_refuses_a_hub_of_another_protocol),
 		cmocka_unit_test(test_hub_that_breaks_off),
+		cmocka_unit_test(test_waits_for_the_hub),
 		cmocka_unit_test(test_no_hub),
 		cmocka_unit_test(test_bad_trace_and_arguments),
 	};
