@@ -70,7 +70,7 @@ eb_config_init_default(eb_config *out_config)
 	c->ccd_damping_seconds = 0.01f;
 	c->ik_max_iterations = 12;
 	c->ik_tolerance = 0.001f;
-	c->solver_blend_seconds = 0.25f;
+	c->solver_blend_seconds = 0.1f;
 	c->calibration.advance_button = EB_BUTTON_RIGHT_A;
 	c->calibration.cancel_button = EB_BUTTON_RIGHT_B;
 	c->calibration.capture_seconds = 0.5f;
