@@ -14,6 +14,7 @@
 #include "pose.h"
 #include "shrug.h"
 #include "skeleton.h"
+#include "swivel.h"
 
 #define EB_FLAGS_VALID (EB_JOINT_ORIENTATION_VALID | EB_JOINT_POSITION_VALID)
 #define EB_FLAGS_TRACKED (EB_FLAGS_VALID | EB_JOINT_ORIENTATION_TRACKED | EB_JOINT_POSITION_TRACKED)
@@ -191,6 +192,7 @@ solve_arm(eb_avatar *a, eb_side side, const eb_pose *P_stage_wrist, bool tracked
 	frame.shoulder_half_width = a->proportions.clavicle_length;
 	frame.arm_length = arm_length;
 	eb_pole_target(side, &frame, g.wrist, g.pole, NULL);
+	eb_swivel_pole(&g, g.pole);
 
 	const eb_arm_params params = {
 		.max_iterations = a->config.ik_max_iterations,

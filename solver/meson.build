@@ -10,6 +10,7 @@ solver_sources = files(
   'config.c',
   'input_guard.c',
   'pole.c',
+  'swivel.c',
   'shrug.c',
   'proportions.c',
   'skeleton.c',
