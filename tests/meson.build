@@ -2,8 +2,12 @@
 # Unit tests use cmocka; whole-stack tests go through the real Khronos loader.
 assert(cmocka_dep.found(), 'the tests need libcmocka-dev (tests/run installs it)')
 
+# --- the one standalone driver every fuzz target links (tests/fuzz/fuzz.h) [dedupe]
+fuzz_main = files('fuzz/fuzz_main.c')
+fuzz_inc = include_directories('fuzz')
+
 # --- solver [solver area]
-foreach t : ['skeleton', 'parts', 'avatar']
+foreach t : ['skeleton', 'parts', 'avatar', 'swivel']
   test('solver_' + t,
     executable('test_solver_' + t, 'solver/test_' + t + '.c',
       dependencies: [solver_dep, embody_motion_dep, cmocka_dep, threads_dep]),
@@ -92,9 +96,9 @@ test('calibration_mocap',
     dependencies: [embody_bvh_dep, solver_dep, cmocka_dep]),
   suite: 'calibration')
 test('calibration_fuzz_profile',
-  executable('fuzz_profile', 'calibration/fuzz_profile.c', 'calibration/fuzz_driver.c',
-    dependencies: [embody_config_dep]),
-  args: ['-n', '30000', meson.current_source_dir() / 'calibration/profile_corpus'],
+  executable('fuzz_profile', 'calibration/fuzz_profile.c', fuzz_main,
+    include_directories: fuzz_inc, dependencies: [embody_config_dep]),
+  args: ['-n', '30000', '-s', '0x9e3779b97f4a7c15', meson.current_source_dir() / 'calibration/profile_corpus'],
   suite: 'calibration', timeout: 120)
 
 # --- arm solvers [ik area]
@@ -121,9 +125,9 @@ test('replay_trace_tool', executable('test_replay_trace_tool', 'replay/test_trac
     'replay/make_trace.c', dependencies: [embody_trace_dep, cmocka_dep]),
   args: [embody_trace_exe], suite: 'replay')
 test('replay_fuzz_trace',
-  executable('fuzz_trace', 'replay/fuzz_trace.c', 'replay/fuzz_trace_main.c',
-    dependencies: [embody_trace_dep]),
-  args: ['-n', '20000', meson.current_source_dir() / 'replay/trace_corpus'],
+  executable('fuzz_trace', 'replay/fuzz_trace.c', fuzz_main,
+    include_directories: fuzz_inc, dependencies: [embody_trace_dep]),
+  args: ['-n', '20000', '-s', '0x9e3779b97f4a7c15', meson.current_source_dir() / 'replay/trace_corpus'],
   suite: 'replay', timeout: 120)
 replay_env = environment()
 replay_env.set('XR_RUNTIME_JSON',
@@ -176,8 +180,8 @@ test('bvh_bundled', executable('test_bvh_bundled', 'bvh/test_bvh_bundled.c',
 test('bvh2trace_cli', find_program('sh'),
   args: [files('bvh/test_bvh2trace_cli.sh'), bvh2trace_exe, meson.current_source_dir() / 'bvh/corpus'],
   suite: 'bvh')
-test('bvh_fuzz_parse', executable('fuzz_bvh', 'bvh/fuzz_bvh.c', 'bvh/fuzz_bvh_driver.c',
-    dependencies: [embody_bvh_dep]),
+test('bvh_fuzz_parse', executable('fuzz_bvh', 'bvh/fuzz_bvh.c', fuzz_main,
+    include_directories: fuzz_inc, dependencies: [embody_bvh_dep]),
   args: ['-n', '20000', meson.current_source_dir() / 'bvh/corpus'],
   suite: 'bvh', timeout: 180)
 
@@ -188,7 +192,7 @@ test('layer_bridge', layer_bridge_test, suite: 'layer')
 test('layer_config', executable('test_layer_config', 'layer/test_config.c',
     dependencies: [layer_internal_dep, cmocka_dep]),
   suite: 'layer')
-test('layer_fuzz_config', executable('fuzz_layer_config', 'layer/fuzz_config.c', 'shm/fuzz_main.c',
+test('layer_fuzz_config', executable('fuzz_layer_config', 'layer/fuzz_config.c', fuzz_main,
     dependencies: [layer_internal_dep]),
   args: ['-n', '20000', meson.current_source_dir() / 'layer' / 'corpus_config'],
   suite: 'layer', timeout: 120)
@@ -260,8 +264,8 @@ test('shm_stress', executable('test_shm_stress', 'shm/test_shm_stress.c',
     dependencies: [embody_shm_reader_dep]),
   suite: 'shm', timeout: 120)
 test('shm_fuzz_reader', executable('fuzz_shm_reader',
-    'shm/fuzz_shm_reader.c', 'shm/fuzz_main.c',
-    dependencies: [embody_shm_reader_dep]),
+    'shm/fuzz_shm_reader.c', fuzz_main,
+    include_directories: fuzz_inc, dependencies: [embody_shm_reader_dep]),
   args: ['-n', '20000'],
   suite: 'shm', timeout: 120)
 # runs the benchmark briefly so that it keeps working; its figures are not checked
@@ -274,8 +278,8 @@ if cairo_dep.found()
     env: shm_lsan_env,
     suite: 'shm')
   test('shm_fuzz_view_line', executable('fuzz_view_line',
-      'shm/fuzz_view_line.c', 'shm/fuzz_main.c',
-      dependencies: [embody_view_dep]),
+      'shm/fuzz_view_line.c', fuzz_main,
+      include_directories: fuzz_inc, dependencies: [embody_view_dep]),
     args: ['-n', '10000', meson.current_source_dir() / 'shm' / 'data'],
     suite: 'shm', timeout: 120)
   test('shm_tools', executable('test_shm_tools', 'shm/test_tools.c',

@@ -8,8 +8,19 @@
 #include <string.h>
 
 #include "calibration.h"
+#include "fuzz.h"
 #include "profile.h"
 #include "proportions.h"
+
+static const char *const tokens[] = {
+	"{", "}", "[", "]", ":", ",", "\"", "\\", "\\u0000", "\\ud800", "null", "true", "false",
+	"0", "-0", "1", "2", "1.75", "1e400", "-1e400", "1e-400", "NaN", "Infinity", "0x10",
+	"99999999999999999999", "\"format_version\"", "\"height\"", "\"arm_span\"", "\"seated\"",
+	"\"saved\"", "\"2026-12-13T08:00:00Z\"", "\"2026-02-30T00:00:00Z\"", "\"9999-12-31T23:59:59Z\"",
+	"\"\"", "{}", "[]", " ", "\n", "\t", "\xff", "\xc3\xa9",
+};
+
+const fuzz_format_t fuzz_format = {FUZZ_LIST(tokens), NULL, 0};
 
 static void check(bool ok, const char *what)
 {

@@ -5,9 +5,14 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fuzz.h"
 #include "trace.h"
 
-int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+static const char *const tokens[] = {"{", "}", "[", "]", ",", ":", "\"", "null", "true",
+                                     "false", "-1", "1e999", "0.5", "\"time\"", "\"valid\"",
+                                     "\"position\"", "\"frames\"", "\"truth\"", "\"hips\""};
+
+const fuzz_format_t fuzz_format = {FUZZ_LIST(tokens), NULL, 0};
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
