@@ -221,8 +221,8 @@ static void print_clips(const ebt_eval_run_set *runs, int count, const ebt_eval_
 static void print_calibration(const ebt_eval_run_set *run, const ebt_eval_clip *clips, int clip_count)
 {
 	printf("| clip | motion frames | converter's height / span (m) | body in force (m) "
-	       "| upper / lower arm, true (m) | fitted (m) | calibration |\n");
-	printf("|---|---|---|---|---|---|---|\n");
+	       "| upper / lower arm, true (m) | fitted (m) | calibration | true wrist bend ° mean / p95 |\n");
+	printf("|---|---|---|---|---|---|---|---|\n");
 	for (int c = 0; c < clip_count; c++) {
 		const ebt_eval_result *r = &run->results[c];
 		char status[64];
@@ -231,10 +231,10 @@ static void print_calibration(const ebt_eval_run_set *run, const ebt_eval_clip *
 		else
 			snprintf(status, sizeof(status), "NOT completed (reason %d): default body",
 			         (int)r->calibration_reason);
-		printf("| %s | %zu | %.3f / %.3f | %.3f / %.3f | %.3f / %.3f | %.3f / %.3f | %s |\n",
+		printf("| %s | %zu | %.3f / %.3f | %.3f / %.3f | %.3f / %.3f | %.3f / %.3f | %s | %.1f / %.1f |\n",
 		       clips[c].name, r->frames, clips[c].body.height, clips[c].body.arm_span, r->body.height,
 		       r->body.arm_span, clips[c].arms.upper_arm, clips[c].arms.lower_arm, r->upper_arm,
-		       r->lower_arm, status);
+		       r->lower_arm, status, clips[c].wrist_bend.mean, clips[c].wrist_bend.p95);
 	}
 }
 

@@ -1,7 +1,11 @@
 #include "eval_clip.h"
 
+#include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+
+#include <cglm/cglm.h>
 
 #include "bvh_to_trace.h"
 
@@ -18,6 +22,30 @@ static void clip_name(const char *path, char out[64])
 		n = 63;
 	memcpy(out, base, n);
 	out[n] = '\0';
+}
+
+static bool measure_wrist_bend(ebt_eval_clip *clip)
+{
+	const ebt_trace *t = &clip->trace;
+	size_t n = 2 * (t->frame_count - clip->first_motion), k = 0;
+	float *angles = malloc(n * sizeof(float));
+	if (angles == NULL)
+		return false;
+	for (size_t i = clip->first_motion; i < t->frame_count; i++) {
+		const eb_pose *p = t->frames[i].truth;
+		for (int s = 0; s < EB_SIDE_COUNT; s++) {
+			eb_joint elbow = s ? EB_JOINT_RIGHT_LOWER_ARM : EB_JOINT_LEFT_LOWER_ARM;
+			eb_joint wrist = s ? EB_JOINT_RIGHT_HAND : EB_JOINT_LEFT_HAND;
+			vec3 axis = {s ? 1.0f : -1.0f, 0.0f, 0.0f}, forearm;
+			glm_quat_rotatev((float *)p[wrist].orientation, axis, axis);
+			glm_vec3_sub((float *)p[wrist].position, (float *)p[elbow].position, forearm);
+			glm_vec3_normalize(forearm);
+			angles[k++] = glm_deg(acosf(glm_clamp(glm_vec3_dot(axis, forearm), -1.0f, 1.0f)));
+		}
+	}
+	clip->wrist_bend = ebt_eval_summarise(angles, k, angles);
+	free(angles);
+	return true;
 }
 
 bool ebt_eval_clip_from_trace(ebt_trace *trace, const char *name, size_t first_motion,
@@ -41,6 +69,11 @@ bool ebt_eval_clip_from_trace(ebt_trace *trace, const char *name, size_t first_m
 	memset(trace, 0, sizeof(*trace));
 	out_clip->first_motion = first_motion;
 	ebt_eval_arm_truth_measure(out_clip->trace.frames[0].truth, &out_clip->arms);
+	if (!measure_wrist_bend(out_clip)) {
+		snprintf(err, err_size, "%s: out of memory", name);
+		ebt_eval_clip_fini(out_clip);
+		return false;
+	}
 	return true;
 }
 

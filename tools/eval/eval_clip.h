@@ -9,6 +9,7 @@
 
 #include "bvh_naming.h"
 #include "bvh_parse.h"
+#include "eval_metrics.h"
 #include "eval_oracle.h"
 #include "trace.h"
 
@@ -19,6 +20,9 @@ typedef struct ebt_eval_clip {
 	bool has_body;
 	eb_body body;             /* height and span the converter measured */
 	ebt_eval_arm_truth arms;  /* true arm lengths (first frame) */
+	ebt_eval_stats wrist_bend;/* degrees between the true hand's long axis and the forearm
+	                             over the motion frames: how much the grip's orientation
+	                             can tell about the forearm (0 = a rigid wrist) */
 } ebt_eval_clip;
 
 /* Loads and converts a BVH file at `rate` frames per second, its joints

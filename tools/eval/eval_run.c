@@ -14,6 +14,7 @@
 #include "pose.h"
 #include "skeleton.h"
 #include "solver_options.h"
+#include "swivel.h"
 
 #define LAG_WINDOW_SECONDS 0.5
 
@@ -130,7 +131,9 @@ static void take_true_torso(run_state *r, const ebt_frame *f)
 }
 
 /* The avatar's own arm solving (solver/avatar.c, solve_arm) from the joints
- * in r->joints: the same goal, poles and dispatcher, tracked arms only. */
+ * in r->joints: the same goal, poles, swivel and dispatcher, tracked arms
+ * only, and no shrug (the true shoulders already shrug). Keep in step with
+ * solve_arm. */
 static void solver_arms(run_state *r, const eb_input *in, float dt)
 {
 	const eb_config *config = &r->setup->config;
@@ -161,6 +164,7 @@ static void solver_arms(run_state *r, const eb_input *in, float dt)
 		g.lower_length = r->lower_length;
 		glm_vec3_copy(g.shoulder, frame.shoulder);
 		eb_pole_target((eb_side)s, &frame, g.wrist, g.pole, NULL);
+		eb_swivel_pole(&g, g.pole);
 		eb_arm_pose arm;
 		eb_arm_solver_step(&r->arm[s], config->arm_solver, &g, &params, dt, &arm);
 		glm_quat_copy(arm.upper, r->joints[jt[0]].pose.orientation);
