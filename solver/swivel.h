@@ -13,10 +13,12 @@
 #include "arm_solver.h"
 
 /* Standard deviations (radians) of the two angles the choice trades: the
- * forearm's angle off the hand's long axis (a relaxed wrist stays within
- * about 30 deg of straight) and the elbow's swivel off the prior's. */
-#define EB_SWIVEL_WRIST_SIGMA 0.52f
-#define EB_SWIVEL_PRIOR_SIGMA 1.05f
+ * forearm's angle off the hand's long axis (20 deg: a wrist at ease stays
+ * near straight, and where the grip sits in the hand is known only roughly)
+ * and the elbow's swivel off the prior's (86 deg: elbows swing widely, so
+ * the body's pole mostly breaks ties where the hand says little). */
+#define EB_SWIVEL_WRIST_SIGMA 0.35f
+#define EB_SWIVEL_PRIOR_SIGMA 1.5f
 
 /* The pole that puts the elbow where the weighted sum of wrist deviation
  * (1 - cos of the forearm's angle off the hand's axis) and prior deviation

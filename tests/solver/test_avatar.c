@@ -13,6 +13,7 @@
 #include "proportions.h"
 #include "scripted_motion.h"
 #include "solver_test_util.h"
+#include "swivel.h"
 
 #define HEAD_HEIGHT 1.56f
 
@@ -234,6 +235,20 @@ test_elbow_bends_toward_the_pole(void **state)
 			frame.arm_length = arm_length(a, (eb_side)side);
 			vec3 pole;
 			eb_pole_target((eb_side)side, &frame, wrist, pole, NULL);
+			/* the body's pole is the prior; the hand's orientation moves the
+			 * elbow from there (swivel.h) */
+			eb_pose P_stage_wrist;
+			eb_pose_compose(&in.grip[side], &c.grip_to_wrist[side], &P_stage_wrist);
+			eb_arm_goal g;
+			g.side = (eb_side)side;
+			glm_vec3_copy((float *)shoulder, g.shoulder);
+			glm_quat_copy((float *)j[EB_JOINT_CHEST].pose.orientation, g.torso);
+			glm_vec3_copy((float *)wrist, g.wrist);
+			glm_quat_copy(P_stage_wrist.orientation, g.hand);
+			glm_vec3_copy(pole, g.pole);
+			g.upper_length = glm_vec3_norm((float *)s->rest_local[sj + 1].position);
+			g.lower_length = glm_vec3_norm((float *)s->rest_local[sj + 2].position);
+			eb_swivel_pole(&g, pole);
 
 			/* Offsets of elbow and pole from the shoulder-wrist line. */
 			vec3 axis, e, p;
