@@ -18,12 +18,12 @@ static void perpendicular(const vec3 v, const vec3 u, vec3 out_v)
 /* Halvings of the turn back toward the prior: 1/64 of it at most short of the limit. */
 #define EB_SWIVEL_BISECTIONS 6
 
-/* An arm reaching along u with the shoulder's angle off that line and the
- * elbow's flexion fixed; only the swivel is open. */
+/* An arm reaching along u with the shoulder's angle off that line fixed;
+ * only the swivel is open. (The shoulder's limits bound the upper arm alone,
+ * so the elbow's flexion does not enter.) */
 typedef struct arm_shape {
 	vec3 u;
 	float cos_shoulder, sin_shoulder;
-	float elbow;
 } arm_shape;
 
 /* Whether the elbow offset toward n (unit, perpendicular to u) is within the
@@ -36,7 +36,7 @@ static bool within_shoulder(const eb_arm_goal *goal, const arm_shape *shape, con
 	glm_vec3_muladds((float *)n, shape->sin_shoulder, bone);
 	glm_vec3_normalize(bone);
 	glm_vec3_cross((float *)n, (float *)shape->u, hinge);
-	eb_arm_chain_from_axes(goal->side, bone, hinge, shape->elbow, &chain);
+	eb_arm_chain_from_axes(goal->side, bone, hinge, 0.0f, &chain);
 	return !eb_limit_shoulder(eb_joint_limits_default(), goal->side, (float *)goal->torso, chain.upper);
 }
 
@@ -95,8 +95,6 @@ void eb_swivel_pole(const eb_arm_goal *goal, vec3 out_pole)
 	arm_shape shape = {.u = {u[0], u[1], u[2]}};
 	shape.cos_shoulder = cos_shoulder;
 	shape.sin_shoulder = radius / l1;
-	float cos_elbow = (dist * dist - l1 * l1 - l2 * l2) / (2.0f * l1 * l2);
-	shape.elbow = eb_limit_elbow(limits, acosf(glm_clamp(cos_elbow, -1.0f, 1.0f)));
 	if (!within_shoulder(goal, &shape, want) && prior_norm > 1e-4f) {
 		vec3 from, across, n;
 		glm_vec3_scale(prior, 1.0f / prior_norm, from);
