@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include <cglm/quat.h>
 
@@ -74,4 +75,32 @@ bool make_trace(int frames, double rate, ebt_trace *out_trace)
 		}
 	}
 	return true;
+}
+
+bool make_trace_file(char *path_template, int frames, double rate, ebt_trace *out_trace)
+{
+	int fd = mkstemp(path_template);
+	if (fd < 0)
+		return false;
+	close(fd);
+	ebt_trace trace;
+	if (!make_trace(frames, rate, &trace))
+		return false;
+	char err[EBT_ERR_SIZE];
+	bool ok = ebt_trace_write_file(path_template, &trace, err, sizeof(err));
+	if (!ok)
+		fprintf(stderr, "make_trace: %s\n", err);
+	if (ok && out_trace != NULL)
+		*out_trace = trace;
+	else
+		ebt_trace_fini(&trace);
+	return ok;
+}
+
+void make_trace_replay_env(const char *path)
+{
+	setenv("EMBODY_REPLAY_TRACE", path, 1);
+	setenv("EMBODY_REPLAY_FAST", "1", 1);
+	unsetenv("EMBODY_REPLAY_LOOP");
+	unsetenv("EMBODY_REPLAY_CONTROLLER");
 }

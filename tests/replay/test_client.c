@@ -120,18 +120,9 @@ static void assert_location(const cJSON *loc, const ebt_tracked_pose *want, int 
 static int setup(void **state)
 {
 	(void)state;
-	char err[EBT_ERR_SIZE];
-	int fd = mkstemp(trace_path);
-	if (fd < 0)
+	if (!make_trace_file(trace_path, FRAMES, RATE, &trace))
 		return -1;
-	close(fd);
-	if (!make_trace(FRAMES, RATE, &trace) ||
-	    !ebt_trace_write_file(trace_path, &trace, err, sizeof(err)))
-		return -1;
-	setenv("EMBODY_REPLAY_TRACE", trace_path, 1);
-	setenv("EMBODY_REPLAY_FAST", "1", 1);
-	unsetenv("EMBODY_REPLAY_LOOP");
-	unsetenv("EMBODY_REPLAY_CONTROLLER");
+	make_trace_replay_env(trace_path);
 	return 0;
 }
 

@@ -10,7 +10,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include <cmocka.h>
 
@@ -52,20 +51,9 @@ static XrNegotiateRuntimeRequest runtime_request(void)
 static int setup(void **state)
 {
 	(void)state;
-	ebt_trace trace;
-	char err[EBT_ERR_SIZE];
-	int fd = mkstemp(trace_path);
-	if (fd < 0)
+	if (!make_trace_file(trace_path, 30, 90.0, NULL))
 		return -1;
-	close(fd);
-	if (!make_trace(30, 90.0, &trace))
-		return -1;
-	bool ok = ebt_trace_write_file(trace_path, &trace, err, sizeof(err));
-	ebt_trace_fini(&trace);
-	if (!ok)
-		return -1;
-	setenv("EMBODY_REPLAY_TRACE", trace_path, 1);
-	setenv("EMBODY_REPLAY_FAST", "1", 1);
+	make_trace_replay_env(trace_path);
 	library = dlopen(runtime_path, RTLD_NOW | RTLD_LOCAL);
 	if (library == NULL) {
 		fprintf(stderr, "%s\n", dlerror());

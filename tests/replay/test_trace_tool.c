@@ -36,11 +36,8 @@ static int setup(void **state)
 {
 	(void)state;
 	char err[EBT_ERR_SIZE];
-	int fd = mkstemp(good);
-	if (fd < 0 || !make_trace(20, 90.0, &trace) ||
-	    !ebt_trace_write_file(good, &trace, err, sizeof(err)))
+	if (!make_trace_file(good, 20, 90.0, &trace))
 		return -1;
-	close(fd);
 	/* the same trace with frame 3's time renamed */
 	char *json = ebt_trace_to_json(&trace, err, sizeof(err));
 	char *line = json;
@@ -48,7 +45,7 @@ static int setup(void **state)
 		line = strchr(line, '\n') + 1;
 	char *at = strstr(line, "\"time\"");
 	at[1] = 'T';
-	fd = mkstemp(bad);
+	int fd = mkstemp(bad);
 	if (fd < 0 || write(fd, json, strlen(json)) != (ssize_t)strlen(json))
 		return -1;
 	close(fd);
