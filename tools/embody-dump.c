@@ -7,13 +7,13 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include <cjson/cJSON.h>
 
 #include "shm_json.h"
 #include "shm_name.h"
 #include "shm_reader.h"
+#include "shm_wait.h"
 
 enum {
 	EXIT_USAGE = 1,
@@ -67,19 +67,6 @@ static int exit_code(ebt_shm_status status)
 	}
 }
 
-static double now_seconds(void)
-{
-	struct timespec ts;
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
-}
-
-static void sleep_ms(double ms)
-{
-	struct timespec ts = { .tv_sec = (time_t)(ms / 1000), .tv_nsec = (long)(ms * 1e6) % 1000000000L };
-	nanosleep(&ts, NULL);
-}
-
 typedef struct options {
 	bool follow;
 	long pid;
@@ -89,21 +76,14 @@ typedef struct options {
 	double interval_ms;
 } options;
 
-/* Opens the block, retrying while there is none (or it is not ready) until
- * the deadline. */
+/* Opens the block, retrying while there is none (or it is not ready, or,
+ * for the newest, its writer is gone) until the deadline. */
 static ebt_shm_status open_block(const options *o, double deadline, ebt_shm_reader **out_reader,
 	ebt_shm_error *out_error)
 {
-	for (;;) {
-		ebt_shm_status s = o->pid > 0
-			? ebt_shm_reader_open_pid(o->prefix, (pid_t)o->pid, out_reader, out_error)
-			: ebt_shm_reader_open_newest(o->prefix, out_reader, out_error);
-		bool transient = s == EBT_SHM_NO_BLOCK || s == EBT_SHM_NOT_READY ||
-			(s == EBT_SHM_WRITER_GONE && o->pid <= 0);
-		if (s == EBT_SHM_OK || !transient || now_seconds() >= deadline || stop_requested)
-			return s;
-		sleep_ms(10);
-	}
+	ebt_shm_wait wait = { .prefix = o->prefix, .pid = o->pid, .deadline = deadline,
+		.past_gone_writers = true, .stop = &stop_requested };
+	return ebt_shm_reader_open_waiting(&wait, out_reader, out_error);
 }
 
 static bool print_snapshot(const ebt_shm_snapshot *snapshot)
@@ -192,7 +172,7 @@ int main(int argc, char **argv)
 	signal(SIGTERM, on_signal);
 	signal(SIGPIPE, SIG_IGN);
 
-	double deadline = now_seconds() + o.wait_seconds;
+	double deadline = ebt_shm_clock_seconds() + o.wait_seconds;
 	ebt_shm_reader *reader = NULL;
 	ebt_shm_error error;
 	ebt_shm_status s = open_block(&o, deadline, &reader, &error);
@@ -222,14 +202,14 @@ int main(int argc, char **argv)
 			ebt_shm_reader_close(reader);
 			reader = NULL;
 			last_frame = 0;
-			s = open_block(&o, now_seconds() + o.wait_seconds, &reader, &error);
+			s = open_block(&o, ebt_shm_clock_seconds() + o.wait_seconds, &reader, &error);
 			if (s != EBT_SHM_OK) {
 				fprintf(stderr, "embody-dump: %s\n", error.message);
 				return exit_code(s);
 			}
 			continue;
 		} else if (s != EBT_SHM_OK && !((s == EBT_SHM_NO_FRAME || s == EBT_SHM_BUSY) &&
-				(o.follow || now_seconds() < deadline))) {
+				(o.follow || ebt_shm_clock_seconds() < deadline))) {
 			fprintf(stderr, "embody-dump: %s (pid %d): %s\n", ebt_shm_reader_name(reader),
 				ebt_shm_reader_pid(reader), s == EBT_SHM_WRITER_GONE
 					? "the writer has gone away" : s == EBT_SHM_NO_FRAME
@@ -239,7 +219,7 @@ int main(int argc, char **argv)
 		}
 		if (stop_requested)
 			break;
-		sleep_ms(o.interval_ms);
+		ebt_shm_sleep_ms(o.interval_ms);
 	}
 	ebt_shm_reader_close(reader);
 	return 0;

@@ -8,13 +8,13 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-#include <time.h>
 
 #include <cairo.h>
 #include <cairo-svg.h>
 
 #include "shm_name.h"
 #include "shm_reader.h"
+#include "shm_wait.h"
 #include "view_draw.h"
 #include "view_frame.h"
 #include "view_jsonl.h"
@@ -55,19 +55,6 @@ typedef struct options {
 	double interval_ms;
 	double wait_seconds;
 } options;
-
-static double now_seconds(void)
-{
-	struct timespec ts;
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
-}
-
-static void sleep_ms(double ms)
-{
-	struct timespec ts = { .tv_sec = (time_t)(ms / 1000), .tv_nsec = (long)(ms * 1e6) % 1000000000L };
-	nanosleep(&ts, NULL);
-}
 
 static bool parse_long(const char *text, long min, long *out)
 {
@@ -179,17 +166,11 @@ static size_t select_from_file(const options *o, ebt_view_frame *all, size_t cou
 static size_t take_live(const options *o, ebt_view_frame **out)
 {
 	*out = NULL;
-	double deadline = now_seconds() + o->wait_seconds;
+	double deadline = ebt_shm_clock_seconds() + o->wait_seconds;
 	ebt_shm_reader *reader = NULL;
 	ebt_shm_error error;
-	ebt_shm_status s;
-	for (;;) {
-		s = o->pid > 0 ? ebt_shm_reader_open_pid(o->prefix, (pid_t)o->pid, &reader, &error)
-			: ebt_shm_reader_open_newest(o->prefix, &reader, &error);
-		if (s == EBT_SHM_OK || (s != EBT_SHM_NO_BLOCK && s != EBT_SHM_NOT_READY) || now_seconds() >= deadline)
-			break;
-		sleep_ms(10);
-	}
+	ebt_shm_wait wait = { .prefix = o->prefix, .pid = o->pid, .deadline = deadline };
+	ebt_shm_status s = ebt_shm_reader_open_waiting(&wait, &reader, &error);
 	if (s != EBT_SHM_OK) {
 		fprintf(stderr, "embody-view: %s\n", error.message);
 		return 0;
@@ -202,11 +183,11 @@ static size_t take_live(const options *o, ebt_view_frame **out)
 		if (s == EBT_SHM_OK) {
 			ebt_view_frame_from_snapshot(&snapshot, &frames[taken++]);
 			if (taken < (size_t)o->frames)
-				sleep_ms(o->interval_ms);
+				ebt_shm_sleep_ms(o->interval_ms);
 			continue;
 		}
-		if ((s == EBT_SHM_NO_FRAME || s == EBT_SHM_BUSY) && now_seconds() < deadline) {
-			sleep_ms(10);
+		if ((s == EBT_SHM_NO_FRAME || s == EBT_SHM_BUSY) && ebt_shm_clock_seconds() < deadline) {
+			ebt_shm_sleep_ms(10);
 			continue;
 		}
 		fprintf(stderr, "embody-view: %s (pid %d): %s%s\n", ebt_shm_reader_name(reader), ebt_shm_reader_pid(reader),

@@ -61,7 +61,7 @@ embody_bench = executable('embody-bench', 'embody-bench.c', dependencies: [embod
 # --- shared-memory reader, embody-dump, embody-view [shm area]
 embody_shm_reader_inc = include_directories('shm-reader')
 embody_shm_reader_lib = static_library('embody_shm_reader',
-  files('shm-reader/shm_reader.c', 'shm-reader/shm_json.c'),
+  files('shm-reader/shm_reader.c', 'shm-reader/shm_json.c', 'shm-reader/shm_wait.c'),
   include_directories: embody_shm_reader_inc,
   dependencies: [layer_shm_dep, solver_dep, cjson_dep],
   pic: true)
