@@ -206,6 +206,10 @@ struct ebr_instance {
 	ebt_trace trace;
 	bool fast;        /* EMBODY_REPLAY_FAST: xrWaitFrame does not sleep */
 	bool loop;        /* EMBODY_REPLAY_LOOP: trace time wraps */
+	/* EMBODY_REPLAY_FAIL: calls of one function that return XR_ERROR_SESSION_LOST */
+	int fail_function;         /* EBR_FAIL_* */
+	int64_t fail_first;        /* the first failing call of a session, 1-based */
+	int64_t fail_count;        /* how many fail; 0: that one and every later one */
 	ebr_event events[EBR_EVENT_CAPACITY];
 	uint32_t event_head, event_count;
 	ebr_suggestion *suggestions[EBR_PROFILE_COUNT];
@@ -247,6 +251,7 @@ struct ebr_session {
 	XrTime last_display;    /* predicted display time of the latest xrWaitFrame */
 	bool frame_waited;      /* a wait not yet followed by xrBeginFrame */
 	bool frame_begun;
+	int64_t calls[3];       /* calls per EBR_FAIL_* function, for EMBODY_REPLAY_FAIL */
 };
 
 /* ---- instance helpers (runtime_instance.c) */
@@ -262,6 +267,12 @@ XrResult ebr_two_call(uint32_t capacity, uint32_t *out_count, const void *array,
                       bool *out_fill);
 
 /* ---- session (runtime_session.c) */
+
+enum { EBR_FAIL_NONE = 0, EBR_FAIL_SYNC_ACTIONS = 1, EBR_FAIL_WAIT_FRAME = 2 };
+/* Counts a call of `function` on the session; true when EMBODY_REPLAY_FAIL
+ * says this one returns XR_ERROR_SESSION_LOST (the first lost call of a
+ * permanent loss also queues LOSS_PENDING). */
+bool ebr_session_fault(ebr_session *session, int function);
 
 /* The live session behind a handle, or NULL. */
 ebr_session *ebr_session_get(XrSession handle);

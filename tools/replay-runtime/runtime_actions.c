@@ -506,6 +506,8 @@ static XrResult sync_actions(XrSession session, const XrActionsSyncInfo *info)
 	EBR_CHECK_TYPE(info, XR_TYPE_ACTIONS_SYNC_INFO);
 	if (info->countActiveActionSets > 0 && info->activeActionSets == NULL)
 		return XR_ERROR_VALIDATION_FAILURE;
+	if (ebr_session_fault(s, EBR_FAIL_SYNC_ACTIONS))
+		return XR_ERROR_SESSION_LOST;
 	ebr_instance *inst = s->instance;
 	for (uint32_t i = 0; i < info->countActiveActionSets; i++) {
 		const XrActiveActionSet *act = &info->activeActionSets[i];
@@ -554,7 +556,10 @@ static XrResult sync_actions(XrSession session, const XrActionsSyncInfo *info)
 				b->live = false;
 		}
 	}
-	XrTime now = s->last_display > 0 ? s->last_display : s->t0;
+	/* an application without a frame loop reads the input of the moment
+	 * from its second sync on (the first, as every sync before any wait, at t0) */
+	XrTime now = s->frames_waited > 0 ? s->last_display
+	             : s->calls[EBR_FAIL_SYNC_ACTIONS] > 1 ? ebr_now() : s->t0;
 	ebt_frame f;
 	ebr_session_sample(s, now, &f);
 	for (uint32_t k = 0; k < s->attached_count; k++)

@@ -138,6 +138,30 @@ static bool env_flag(const char *name)
 	return v != NULL && v[0] != '\0' && strcmp(v, "0") != 0;
 }
 
+/* EMBODY_REPLAY_FAIL=FUNCTION:FIRST[:COUNT], FUNCTION xrSyncActions or xrWaitFrame. */
+static bool parse_fail(ebr_instance *inst)
+{
+	const char *v = getenv("EMBODY_REPLAY_FAIL");
+	if (v == NULL || v[0] == '\0')
+		return true;
+	char name[32];
+	long long first = 0, count = 0;
+	int fields = sscanf(v, "%31[^:]:%lld:%lld", name, &first, &count);
+	if (fields >= 2 && strcmp(name, "xrSyncActions") == 0)
+		inst->fail_function = EBR_FAIL_SYNC_ACTIONS;
+	else if (fields >= 2 && strcmp(name, "xrWaitFrame") == 0)
+		inst->fail_function = EBR_FAIL_WAIT_FRAME;
+	if (inst->fail_function == EBR_FAIL_NONE || first < 1 || count < 0) {
+		fprintf(stderr, "embody-replay: EMBODY_REPLAY_FAIL is FUNCTION:FIRST[:COUNT] with FUNCTION "
+		                "xrSyncActions or xrWaitFrame, FIRST >= 1 and COUNT >= 0, not \"%s\"; "
+		                "refusing to create an instance\n", v);
+		return false;
+	}
+	inst->fail_first = first;
+	inst->fail_count = fields == 3 ? count : 0;
+	return true;
+}
+
 static bool load_trace(ebr_instance *inst)
 {
 	const char *path = getenv("EMBODY_REPLAY_TRACE");
@@ -190,7 +214,7 @@ static XrResult create_instance(const XrInstanceCreateInfo *info, XrInstance *ou
 	         app->applicationName);
 	inst->fast = env_flag("EMBODY_REPLAY_FAST");
 	inst->loop = env_flag("EMBODY_REPLAY_LOOP");
-	if (!load_trace(inst) ||
+	if (!parse_fail(inst) || !load_trace(inst) ||
 	    ebr_path_intern(&inst->paths, "/user/hand/left", &inst->path_left) != XR_SUCCESS ||
 	    ebr_path_intern(&inst->paths, "/user/hand/right", &inst->path_right) != XR_SUCCESS ||
 	    ebr_path_intern(&inst->paths, "/user/head", &inst->path_head) != XR_SUCCESS ||

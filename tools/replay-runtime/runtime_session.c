@@ -57,6 +57,18 @@ static XrTime frame_time(const ebr_session *s, int64_t n)
 	return s->t0 + (XrTime)llround((double)n * 1e9 / s->instance->trace.frame_rate);
 }
 
+bool ebr_session_fault(ebr_session *s, int function)
+{
+	const ebr_instance *inst = s->instance;
+	int64_t n = ++s->calls[function];
+	if (inst->fail_function != function || n < inst->fail_first ||
+	    (inst->fail_count > 0 && n >= inst->fail_first + inst->fail_count))
+		return false;
+	if (n == inst->fail_first && inst->fail_count == 0)
+		ebr_session_set_state(s, XR_SESSION_STATE_LOSS_PENDING);
+	return true;
+}
+
 static XrResult create_session(XrInstance instance, const XrSessionCreateInfo *info,
                                XrSession *out_session)
 {
@@ -207,6 +219,8 @@ static XrResult XRAPI_CALL ebr_xrWaitFrame(XrSession session, const XrFrameWaitI
 		r = XR_ERROR_VALIDATION_FAILURE;
 	else if (!s->running)
 		r = XR_ERROR_SESSION_NOT_RUNNING;
+	else if (ebr_session_fault(s, EBR_FAIL_WAIT_FRAME))
+		r = XR_ERROR_SESSION_LOST;
 	if (r != XR_SUCCESS) {
 		ebr_unlock();
 		return r;
