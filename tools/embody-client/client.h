@@ -46,6 +46,7 @@ typedef struct ebc_options {
 	bool suggest;
 	ebc_sync_mode sync;
 	XrReferenceSpaceType space; /* base space: STAGE or LOCAL */
+	bool no_frame_loop; /* --no-frame-loop: never wait/begin/end frames; time from XR_KHR_convert_timespec_time */
 	bool enabled[EBC_MAX_EXTENSIONS]; /* by index into ebc_extensions */
 } ebc_options;
 
@@ -65,6 +66,7 @@ typedef struct ebc_client {
 	XrSpace grip_spaces[EBC_HAND_COUNT];
 	XrSpace aim_spaces[EBC_HAND_COUNT];
 	int64_t frame;
+	PFN_xrVoidFunction convert_timespec; /* xrConvertTimespecTimeToTimeKHR, with --no-frame-loop */
 	void *extension_state[EBC_MAX_EXTENSIONS];
 } ebc_client;
 

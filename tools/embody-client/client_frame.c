@@ -1,11 +1,17 @@
 /* The frame loop of embody-client and the JSON line it prints per frame. */
 #include "client.h"
 
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <time.h>
 
+#define XR_USE_TIMESPEC
+#include <openxr/openxr_platform.h>
 #include <openxr/openxr_reflection.h>
+
+/* --no-frame-loop paces itself at this rate. */
+#define EBC_UNLOOPED_PERIOD_NS 11111111
 
 #define STATE_CASE(name, value)                                                            \
 	case name:                                                                         \
@@ -124,6 +130,31 @@ static void nap(void)
 	nanosleep(&ts, NULL);
 }
 
+/* One frame without a frame loop: the time is now, from the runtime's clock. */
+static bool unlooped_frame(ebc_client *c)
+{
+	struct timespec now;
+	clock_gettime(CLOCK_MONOTONIC, &now);
+	XrFrameState frame = {.type = XR_TYPE_FRAME_STATE, .predictedDisplayPeriod = EBC_UNLOOPED_PERIOD_NS};
+	PFN_xrConvertTimespecTimeToTimeKHR convert = (PFN_xrConvertTimespecTimeToTimeKHR)c->convert_timespec;
+	if (!ebc_check(c, convert(c->instance, &now, &frame.predictedDisplayTime), "xrConvertTimespecTimeToTimeKHR"))
+		return false;
+	if (c->frame < c->options.frames) {
+		if (!emit(c, &frame))
+			return false;
+		c->frame++;
+	}
+	struct timespec next = now;
+	next.tv_nsec += EBC_UNLOOPED_PERIOD_NS;
+	if (next.tv_nsec >= 1000000000) {
+		next.tv_sec++;
+		next.tv_nsec -= 1000000000;
+	}
+	while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, NULL) == EINTR)
+		;
+	return true;
+}
+
 bool ebc_run(ebc_client *c)
 {
 	bool exit_requested = false;
@@ -148,6 +179,11 @@ bool ebc_run(ebc_client *c)
 			if (!ebc_check(c, xrRequestExitSession(c->session), "xrRequestExitSession"))
 				return false;
 			exit_requested = true;
+			continue;
+		}
+		if (c->options.no_frame_loop) {
+			if (!unlooped_frame(c))
+				return false;
 			continue;
 		}
 		XrFrameState frame = {.type = XR_TYPE_FRAME_STATE};

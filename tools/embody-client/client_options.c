@@ -9,7 +9,7 @@ static void usage(FILE *out)
 {
 	fprintf(out,
 	        "usage: embody-client [--frames N] [--profile touch|index|simple] [--space stage|local]\n"
-	        "                     [--no-suggest] [--no-sync] [--sync-zero]");
+	        "                     [--no-suggest] [--no-sync] [--sync-zero] [--no-frame-loop]");
 	for (int i = 0; i < ebc_extension_count; i++)
 		fprintf(out, " [%s]", ebc_extensions[i]->option);
 	fprintf(out, "\n"
@@ -18,7 +18,10 @@ static void usage(FILE *out)
 	             "  --space S      locate everything in STAGE (default) or LOCAL space\n"
 	             "  --no-suggest   suggest no bindings at all\n"
 	             "  --no-sync      never call xrSyncActions\n"
-	             "  --sync-zero    call xrSyncActions with zero active action sets\n");
+	             "  --sync-zero    call xrSyncActions with zero active action sets\n"
+	             "  --no-frame-loop  never call xrWaitFrame/xrBeginFrame/xrEndFrame (as on Monado's\n"
+	             "                 null compositor): every 1/90 s, sync and locate at the time\n"
+	             "                 xrConvertTimespecTimeToTimeKHR gives for now\n");
 	for (int i = 0; i < ebc_extension_count; i++)
 		fprintf(out, "  %-14s %s\n", ebc_extensions[i]->option, ebc_extensions[i]->help);
 }
@@ -82,6 +85,8 @@ bool ebc_options_parse(int argc, char **argv, ebc_options *out_options)
 			o.sync = EBC_SYNC_NONE;
 		} else if (strcmp(a, "--sync-zero") == 0) {
 			o.sync = EBC_SYNC_ZERO;
+		} else if (strcmp(a, "--no-frame-loop") == 0) {
+			o.no_frame_loop = true;
 		} else {
 			bool known = false;
 			for (int e = 0; e < ebc_extension_count && e < EBC_MAX_EXTENSIONS; e++) {

@@ -37,7 +37,7 @@ static bool runtime_has(const char *extension)
 
 static bool create_instance(ebc_client *c)
 {
-	const char *names[1 + EBC_MAX_EXTENSIONS];
+	const char *names[2 + EBC_MAX_EXTENSIONS];
 	uint32_t count = 0;
 	if (!runtime_has(XR_MND_HEADLESS_EXTENSION_NAME)) {
 		fprintf(stderr, "embody-client: the runtime does not offer %s\n",
@@ -45,6 +45,14 @@ static bool create_instance(ebc_client *c)
 		return false;
 	}
 	names[count++] = XR_MND_HEADLESS_EXTENSION_NAME;
+	if (c->options.no_frame_loop) {
+		if (!runtime_has("XR_KHR_convert_timespec_time")) {
+			fprintf(stderr, "embody-client: --no-frame-loop needs XR_KHR_convert_timespec_time, "
+			                "which the runtime does not offer\n");
+			return false;
+		}
+		names[count++] = "XR_KHR_convert_timespec_time";
+	}
 	for (int e = 0; e < ebc_extension_count; e++)
 		if (c->options.enabled[e] && ebc_extensions[e]->instance_extension != NULL)
 			names[count++] = ebc_extensions[e]->instance_extension;
@@ -57,7 +65,11 @@ static bool create_instance(ebc_client *c)
 		.enabledExtensionCount = count,
 		.enabledExtensionNames = names,
 	};
-	return ebc_check(c, xrCreateInstance(&info, &c->instance), "xrCreateInstance");
+	if (!ebc_check(c, xrCreateInstance(&info, &c->instance), "xrCreateInstance"))
+		return false;
+	return !c->options.no_frame_loop ||
+	       ebc_check(c, xrGetInstanceProcAddr(c->instance, "xrConvertTimespecTimeToTimeKHR", &c->convert_timespec),
+	                 "xrGetInstanceProcAddr(xrConvertTimespecTimeToTimeKHR)");
 }
 
 static bool create_reference_space(ebc_client *c, XrReferenceSpaceType type, XrSpace *out_space)
