@@ -18,6 +18,7 @@ void ebl_config_init(ebl_config *out_config)
 {
 	memset(out_config, 0, sizeof(*out_config));
 	out_config->shared_memory = true;
+	out_config->attach_alone_seconds = EBL_CONFIG_ATTACH_ALONE_SECONDS;
 }
 
 static bool name_index(const cJSON *item, const char *const *names, int count, int *out_index)
@@ -246,6 +247,15 @@ bool ebl_config_parse(const char *text, size_t length, const char *origin, ebl_c
 				config->shared_memory = cJSON_IsTrue(item);
 			else
 				EBL_WARN("%s: shared_memory must be true or false; default (true) kept", origin);
+		} else if (strcmp(key, "attach_alone_after_seconds") == 0) {
+			float seconds;
+			if (cJSON_IsFalse(item))
+				config->attach_alone_seconds = 0.0f;
+			else if (number_in(item, 1.0, 3600.0, &seconds))
+				config->attach_alone_seconds = seconds;
+			else
+				EBL_WARN("%s: attach_alone_after_seconds must be seconds in [1, 3600] or false; default (%g) kept",
+				         origin, (double)EBL_CONFIG_ATTACH_ALONE_SECONDS);
 		} else if (strcmp(key, "log_level") == 0) {
 			ebl_log_level level;
 			if (cJSON_IsString(item) && ebl_log_level_parse(item->valuestring, &level)) {

@@ -14,6 +14,7 @@
 
 #define EBL_CONFIG_MAX_PROFILES 16
 #define EBL_CONFIG_PATH_SIZE 256
+#define EBL_CONFIG_ATTACH_ALONE_SECONDS 10.0f
 
 /* Calibration inputs for one interaction profile, replacing the built-in ones. */
 typedef struct ebl_config_binding {
@@ -39,6 +40,9 @@ typedef struct ebl_config {
 	float body_back_shift;
 	eb_body body_override; /* zero fields: not overridden */
 	bool shared_memory;    /* default true */
+	/* FOCUSED seconds before the layer attaches its action set for an
+	 * application that has not attached; 0: never. */
+	float attach_alone_seconds;
 	bool has_log_level;
 	ebl_log_level log_level;
 	int binding_count;

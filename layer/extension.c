@@ -118,6 +118,8 @@ XrResult XRAPI_CALL ebl_xrLocateAvatarJointsEMBODYX(XrAvatarTrackerEMBODYX track
 	}
 	XrResult result = XR_SUCCESS;
 	bool active = false;
+	if (info->time > session->app_time)
+		session->app_time = info->time;
 	if (session->avatar) {
 		ebl_avatar_update(session, info->time);
 		XrSpaceLocation P_base_stage = {.type = XR_TYPE_SPACE_LOCATION};
@@ -125,7 +127,7 @@ XrResult XRAPI_CALL ebl_xrLocateAvatarJointsEMBODYX(XrAvatarTrackerEMBODYX track
 			session->instance->next.LocateSpace(session->stage_space, info->baseSpace, info->time, &P_base_stage);
 		if (located == XR_ERROR_HANDLE_INVALID || located == XR_ERROR_VALIDATION_FAILURE) {
 			result = located; /* the application's base space is not valid here */
-		} else if (XR_SUCCEEDED(located) && ebl_location_valid(&P_base_stage) && session->step_active &&
+		} else if (XR_SUCCEEDED(located) && ebl_location_valid(&P_base_stage) && session->step_active && !session->lost &&
 		           eb_avatar_is_active(session->avatar)) {
 			eb_pose base;
 			ebl_pose_from_xr(&P_base_stage.pose, &base);

@@ -223,6 +223,90 @@ static void create_grip_spaces(ebl_session *session)
 	}
 }
 
+/* Errors a call may give because of what the layer added to it (our action
+ * set, our bindings); only these make the layer repeat the application's own
+ * call. Anything else (a lost session, a runtime failure) is the runtime's
+ * verdict on the call and reaches the application as it is. */
+static bool may_be_ours(XrResult result)
+{
+	switch (result) {
+	case XR_ERROR_VALIDATION_FAILURE:
+	case XR_ERROR_HANDLE_INVALID:
+	case XR_ERROR_ACTIONSET_NOT_ATTACHED:
+	case XR_ERROR_ACTIONSETS_ALREADY_ATTACHED:
+	case XR_ERROR_PATH_INVALID:
+	case XR_ERROR_PATH_UNSUPPORTED:
+	case XR_ERROR_LIMIT_REACHED:
+	case XR_ERROR_OUT_OF_MEMORY:
+		return true;
+	default:
+		return false;
+	}
+}
+
+XrResult XRAPI_CALL ebl_xrCreateActionSet(XrInstance instance, const XrActionSetCreateInfo *info,
+                                          XrActionSet *actionSet)
+{
+	ebl_instance *record = ebl_instance_find(instance);
+	if (!record)
+		EBL_PASS_UNKNOWN(CreateActionSet, instance, info, actionSet);
+	XrResult result = record->next.CreateActionSet(instance, info, actionSet);
+	if (XR_SUCCEEDED(result) && actionSet) {
+		pthread_mutex_lock(&record->sets_lock);
+		if (record->app_set_count < EBL_MAX_TRACKED_SETS)
+			record->app_sets[record->app_set_count++] = *actionSet;
+		else
+			record->sets_overflow = true;
+		pthread_mutex_unlock(&record->sets_lock);
+	}
+	return result;
+}
+
+/* Forgets an application action set; true if `instance` had it. */
+static bool forget_set(ebl_instance *instance, XrActionSet set)
+{
+	bool found = false;
+	pthread_mutex_lock(&instance->sets_lock);
+	for (uint32_t i = 0; i < instance->app_set_count; i++) {
+		if (instance->app_sets[i] == set) {
+			instance->app_sets[i] = instance->app_sets[--instance->app_set_count];
+			found = true;
+			break;
+		}
+	}
+	pthread_mutex_unlock(&instance->sets_lock);
+	return found;
+}
+
+XrResult XRAPI_CALL ebl_xrDestroyActionSet(XrActionSet actionSet)
+{
+	int cursor = 0;
+	ebl_instance *record;
+	while ((record = ebl_instance_next(&cursor))) {
+		if (forget_set(record, actionSet))
+			return record->next.DestroyActionSet(actionSet);
+	}
+	EBL_PASS_UNKNOWN(DestroyActionSet, actionSet);
+}
+
+/* The application attaches after the layer attached alone: when every set it
+ * names went down with ours, they are attached exactly as it asks, and the
+ * layer answers for the runtime (which would refuse a second attach). */
+static bool attach_answered_by_layer(ebl_session *session, const XrSessionActionSetsAttachInfo *info)
+{
+	if (!session->attached_alone || session->app_attached || !info ||
+	    info->type != XR_TYPE_SESSION_ACTION_SETS_ATTACH_INFO || info->countActionSets == 0 || !info->actionSets)
+		return false;
+	for (uint32_t i = 0; i < info->countActionSets; i++) {
+		bool attached = false;
+		for (uint32_t k = 0; k < session->sets_for_app_count && !attached; k++)
+			attached = session->sets_for_app[k] == info->actionSets[i];
+		if (!attached)
+			return false;
+	}
+	return true;
+}
+
 XrResult XRAPI_CALL ebl_xrAttachSessionActionSets(XrSession session, const XrSessionActionSetsAttachInfo *info)
 {
 	ebl_session *record = ebl_session_find(session);
@@ -230,11 +314,21 @@ XrResult XRAPI_CALL ebl_xrAttachSessionActionSets(XrSession session, const XrSes
 		EBL_PASS_UNKNOWN(AttachSessionActionSets, session, info);
 	ebl_instance *instance = record->instance;
 	PFN_xrAttachSessionActionSets next = instance->next.AttachSessionActionSets;
+	if (attach_answered_by_layer(record, info)) {
+		EBL_DEBUG("the application attaches the action sets the layer attached for it; XR_SUCCESS");
+		record->app_attached = true;
+		return XR_SUCCESS;
+	}
 	if (!instance->actions_ok || record->own_attached || !info || info->type != XR_TYPE_SESSION_ACTION_SETS_ATTACH_INFO ||
 	    (info->countActionSets > 0 && !info->actionSets)) {
 		XrResult result = next(session, info);
+		ebl_session_note_result(record, result);
 		if (XR_SUCCEEDED(result))
 			record->app_attached = true;
+		else if (record->attached_alone && result == XR_ERROR_ACTIONSETS_ALREADY_ATTACHED)
+			EBL_WARN("the application attached action sets created after the layer attached alone; "
+			         "the runtime refuses a second attach (set \"attach_alone_after_seconds\": false "
+			         "for this application)");
 		return result;
 	}
 	XrActionSet *sets = malloc(sizeof(*sets) * (info->countActionSets + 1));
@@ -250,13 +344,14 @@ XrResult XRAPI_CALL ebl_xrAttachSessionActionSets(XrSession session, const XrSes
 	down.actionSets = sets;
 	XrResult result = next(session, &down);
 	free(sets);
-	if (XR_FAILED(result)) {
+	if (XR_FAILED(result) && may_be_ours(result)) {
 		EBL_DEBUG("attach with our action set failed (%d); repeating the application's own", result);
 		result = next(session, info);
-	} else {
+	} else if (XR_SUCCEEDED(result)) {
 		record->own_attached = true;
 		create_grip_spaces(record);
 	}
+	ebl_session_note_result(record, result);
 	if (XR_SUCCEEDED(result))
 		record->app_attached = true;
 	return result;
@@ -292,8 +387,13 @@ XrResult XRAPI_CALL ebl_xrSyncActions(XrSession session, const XrActionsSyncInfo
 	record->app_synced = true;
 	if (!record->own_attached || !info || info->type != XR_TYPE_ACTIONS_SYNC_INFO ||
 	    info->countActiveActionSets >= EBL_MAX_SYNC_SETS ||
-	    (info->countActiveActionSets > 0 && !info->activeActionSets))
-		return next(session, info);
+	    (info->countActiveActionSets > 0 && !info->activeActionSets)) {
+		XrResult result = next(session, info);
+		ebl_session_note_result(record, result);
+		if (XR_SUCCEEDED(result))
+			ebl_shm_session_after_sync(record);
+		return result;
+	}
 	XrActiveActionSet sets[EBL_MAX_SYNC_SETS];
 	if (info->countActiveActionSets > 0)
 		memcpy(sets, info->activeActionSets, sizeof(*sets) * info->countActiveActionSets);
@@ -302,8 +402,11 @@ XrResult XRAPI_CALL ebl_xrSyncActions(XrSession session, const XrActionsSyncInfo
 	down.countActiveActionSets = info->countActiveActionSets + 1;
 	down.activeActionSets = sets;
 	XrResult result = next(session, &down);
+	ebl_session_note_result(record, result);
 	if (XR_FAILED(result)) {
 		read_buttons(record, result);
+		if (!may_be_ours(result))
+			return result;
 		return next(session, info);
 	}
 	read_buttons(record, result);
@@ -311,36 +414,73 @@ XrResult XRAPI_CALL ebl_xrSyncActions(XrSession session, const XrActionsSyncInfo
 	return result;
 }
 
+/* FOCUSED time, from the predicted display times of successive frames. */
+static bool focused_long_enough(ebl_session *session)
+{
+	XrTime now = session->predicted_display_time;
+	if (session->focused && session->focused_from > 0 && now > session->focused_from)
+		session->focused_time += now - session->focused_from;
+	session->focused_from = now;
+	float seconds = session->instance->config.attach_alone_seconds;
+	return seconds > 0.0f && (double)session->focused_time >= (double)seconds * 1e9;
+}
+
+/* Attaches our set for an application that has not attached after a long
+ * FOCUSED time, together with every action set it has created: its own
+ * attach of those later is then answered as the runtime would have answered
+ * it (attach_answered_by_layer). */
+static void attach_alone(ebl_session *session)
+{
+	ebl_instance *instance = session->instance;
+	XrActionSet sets[EBL_MAX_APP_SETS + 1];
+	uint32_t count = 0;
+	pthread_mutex_lock(&instance->sets_lock);
+	for (uint32_t i = 0; i < instance->app_set_count && count < EBL_MAX_APP_SETS; i++)
+		sets[count++] = instance->app_sets[i];
+	bool all = count == instance->app_set_count && !instance->sets_overflow;
+	pthread_mutex_unlock(&instance->sets_lock);
+	if (!all)
+		EBL_WARN("the application has more than %d action sets; only %u are attached for it",
+		         EBL_MAX_APP_SETS, count);
+	memcpy(session->sets_for_app, sets, sizeof(*sets) * count);
+	sets[count] = instance->action_set;
+	if (!instance->app_suggested)
+		suggest_own(instance);
+	XrSessionActionSetsAttachInfo info = {
+		.type = XR_TYPE_SESSION_ACTION_SETS_ATTACH_INFO,
+		.countActionSets = count + 1,
+		.actionSets = sets,
+	};
+	XrResult result = instance->next.AttachSessionActionSets(session->handle, &info);
+	ebl_session_note_result(session, result);
+	if (XR_SUCCEEDED(result)) {
+		EBL_INFO("the application has not attached action sets after %.1f s in focus; attached ours with its %u",
+		         (double)instance->config.attach_alone_seconds, count);
+		session->sets_for_app_count = count;
+		session->attached_alone = true;
+		session->own_attached = true;
+		create_grip_spaces(session);
+	} else {
+		EBL_WARN("attaching our action set alone failed (%d); the avatar has no controller input", result);
+		session->sets_for_app_count = 0;
+		session->app_attached = true; /* never try again (the application's own attach still takes ours along) */
+	}
+}
+
 void ebl_actions_frame(ebl_session *session)
 {
 	ebl_instance *instance = session->instance;
-	if (!instance->actions_ok)
+	if (!instance->actions_ok || session->lost)
 		return;
-	if (!session->own_attached && !session->app_attached &&
-	    session->frame_count >= EBL_ATTACH_ALONE_AFTER_FRAMES) {
-		if (!instance->app_suggested)
-			suggest_own(instance);
-		XrSessionActionSetsAttachInfo info = {
-			.type = XR_TYPE_SESSION_ACTION_SETS_ATTACH_INFO,
-			.countActionSets = 1,
-			.actionSets = &instance->action_set,
-		};
-		XrResult result = instance->next.AttachSessionActionSets(session->handle, &info);
-		if (XR_SUCCEEDED(result)) {
-			EBL_INFO("the application has not attached action sets after %u frames; attached ours alone",
-			         EBL_ATTACH_ALONE_AFTER_FRAMES);
-			session->own_attached = true;
-			create_grip_spaces(session);
-		} else {
-			EBL_WARN("attaching our action set alone failed (%d); avatar inactive", result);
-			session->app_attached = true; /* never try again */
-		}
-	}
+	if (!session->own_attached && !session->app_attached && focused_long_enough(session))
+		attach_alone(session);
 	if (session->own_attached && !session->app_synced) {
 		XrActiveActionSet set = {instance->action_set, XR_NULL_PATH};
 		XrActionsSyncInfo info = {.type = XR_TYPE_ACTIONS_SYNC_INFO, .countActiveActionSets = 1,
 		                          .activeActionSets = &set};
-		read_buttons(session, instance->next.SyncActions(session->handle, &info));
+		XrResult result = instance->next.SyncActions(session->handle, &info);
+		ebl_session_note_result(session, result);
+		read_buttons(session, result);
 	}
 }
 

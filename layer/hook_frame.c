@@ -1,5 +1,9 @@
 /* The frame loop: xrWaitFrame notes the predicted display time and drives the
- * input fallbacks; xrEndFrame is where the newest avatar pose is published. */
+ * input fallbacks; xrEndFrame is where the newest avatar pose is published.
+ * An application without a frame loop gets its time from elsewhere
+ * (ebl_session_now). */
+#include <time.h>
+
 #include "hooks.h"
 #include "log.h"
 #include "shm_session.h"
@@ -10,6 +14,7 @@ XrResult XRAPI_CALL ebl_xrWaitFrame(XrSession session, const XrFrameWaitInfo *in
 	if (!record)
 		EBL_PASS_UNKNOWN(WaitFrame, session, info, state);
 	XrResult result = record->instance->next.WaitFrame(session, info, state);
+	ebl_session_note_result(record, result);
 	if (XR_SUCCEEDED(result) && state && state->type == XR_TYPE_FRAME_STATE)
 		record->predicted_display_time = state->predictedDisplayTime;
 	if (XR_SUCCEEDED(result)) {
@@ -40,5 +45,25 @@ XrResult XRAPI_CALL ebl_xrEndFrame(XrSession session, const XrFrameEndInfo *info
 		EBL_PASS_UNKNOWN(EndFrame, session, info);
 	if (info && info->type == XR_TYPE_FRAME_END_INFO)
 		ebl_publish_frame(record, info->displayTime);
-	return record->instance->next.EndFrame(session, info);
+	XrResult result = record->instance->next.EndFrame(session, info);
+	ebl_session_note_result(record, result);
+	return result;
+}
+
+bool ebl_session_now(const ebl_session *session, XrTime *out_time)
+{
+	if (session->predicted_display_time > 0) {
+		*out_time = session->predicted_display_time;
+		return true;
+	}
+	ebl_convert_timespec_fn convert = session->instance->convert_timespec;
+	struct timespec now;
+	XrTime time = 0;
+	if (convert && clock_gettime(CLOCK_MONOTONIC, &now) == 0 &&
+	    XR_SUCCEEDED(convert(session->instance->handle, &now, &time)) && time > 0) {
+		*out_time = time;
+		return true;
+	}
+	*out_time = session->app_time;
+	return session->app_time > 0;
 }

@@ -27,6 +27,13 @@ void ebl_instance_start(ebl_instance *instance, const XrInstanceCreateInfo *info
 		EBL_INFO("neither the extension nor shared memory is asked for: the layer steps aside");
 		return;
 	}
+	for (uint32_t i = 0; i < info->enabledExtensionCount && info->enabledExtensionNames; i++) {
+		const char *name = info->enabledExtensionNames[i];
+		if (name && strcmp(name, "XR_KHR_convert_timespec_time") == 0 &&
+		    XR_FAILED(instance->next.GetInstanceProcAddr(instance->handle, "xrConvertTimespecTimeToTimeKHR",
+		                                                 (PFN_xrVoidFunction *)&instance->convert_timespec)))
+			instance->convert_timespec = NULL;
+	}
 	ebl_actions_init(instance);
 	ebl_profile_saver_start();
 }

@@ -45,6 +45,12 @@ XrResult XRAPI_CALL ebl_xrCreateSession(XrInstance instance, const XrSessionCrea
 	return result;
 }
 
+void ebl_session_note_result(ebl_session *session, XrResult result)
+{
+	if (result == XR_ERROR_SESSION_LOST && !atomic_exchange(&session->lost, true))
+		EBL_WARN("the runtime lost the session; the avatar is inactive until the session is destroyed");
+}
+
 void ebl_session_release(ebl_session *session)
 {
 	ebl_shm_session_end(session);

@@ -40,6 +40,9 @@ void ebl_session_release(ebl_session *session);
 XrResult XRAPI_CALL ebl_xrPollEvent(XrInstance instance, XrEventDataBuffer *event);
 
 /* hook_actions.c */
+XrResult XRAPI_CALL ebl_xrCreateActionSet(XrInstance instance, const XrActionSetCreateInfo *info,
+                                          XrActionSet *actionSet);
+XrResult XRAPI_CALL ebl_xrDestroyActionSet(XrActionSet actionSet);
 XrResult XRAPI_CALL ebl_xrSuggestInteractionProfileBindings(
 	XrInstance instance, const XrInteractionProfileSuggestedBinding *suggested);
 XrResult XRAPI_CALL ebl_xrAttachSessionActionSets(XrSession session, const XrSessionActionSetsAttachInfo *info);
@@ -51,10 +54,18 @@ void ebl_actions_init(ebl_instance *instance);
 /* Once per frame from xrWaitFrame: attaches alone or syncs alone when the
  * application never does. */
 void ebl_actions_frame(ebl_session *session);
+/* A result of the runtime's for this session: XR_ERROR_SESSION_LOST makes
+ * the avatar inactive for good. */
+void ebl_session_note_result(ebl_session *session, XrResult result);
 
 /* hook_frame.c */
 XrResult XRAPI_CALL ebl_xrWaitFrame(XrSession session, const XrFrameWaitInfo *info, XrFrameState *state);
 XrResult XRAPI_CALL ebl_xrEndFrame(XrSession session, const XrFrameEndInfo *info);
+/* The time to step the avatar at outside xrEndFrame: the newest predicted
+ * display time, else "now" through XR_KHR_convert_timespec_time when the
+ * application enabled it, else the newest time it located the avatar at.
+ * False when there is none yet. No allocation, no wait. */
+bool ebl_session_now(const ebl_session *session, XrTime *out_time);
 
 /* avatar_step.c: with session->lock held. Locates the inputs at `time` and steps
  * the solver unless it already stepped at that time. */

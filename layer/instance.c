@@ -15,7 +15,12 @@ ebl_instance *ebl_instance_add(XrInstance handle)
 	if (!instance)
 		return NULL;
 	instance->handle = handle;
+	if (pthread_mutex_init(&instance->sets_lock, NULL) != 0) {
+		free(instance);
+		return NULL;
+	}
 	if (!ebl_handle_table_add(&instances, (uint64_t)(uintptr_t)handle, instance)) {
+		pthread_mutex_destroy(&instance->sets_lock);
 		free(instance);
 		return NULL;
 	}
@@ -33,11 +38,17 @@ ebl_instance *ebl_instance_any(void)
 	return ebl_handle_table_next(&instances, &cursor, NULL);
 }
 
+ebl_instance *ebl_instance_next(int *cursor)
+{
+	return ebl_handle_table_next(&instances, cursor, NULL);
+}
+
 void ebl_instance_remove(ebl_instance *instance)
 {
 	if (!instance)
 		return;
 	ebl_handle_table_take(&instances, (uint64_t)(uintptr_t)instance->handle);
+	pthread_mutex_destroy(&instance->sets_lock);
 	free(instance);
 }
 

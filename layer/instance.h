@@ -3,6 +3,7 @@
 #ifndef EBL_INSTANCE_H
 #define EBL_INSTANCE_H
 
+#include <pthread.h>
 #include <stdbool.h>
 
 #include <openxr/openxr.h>
@@ -13,6 +14,11 @@
 #define EBL_MAX_INSTANCES 8
 #define EBL_MAX_PROFILES 24
 #define EBL_PROFILE_BINDINGS 4 /* left grip, right grip, advance, cancel */
+#define EBL_MAX_TRACKED_SETS 64
+
+struct timespec;
+typedef XrResult(XRAPI_PTR *ebl_convert_timespec_fn)(XrInstance instance, const struct timespec *timespecTime,
+                                                     XrTime *time);
 
 /* Our bindings for one interaction profile, as XrPaths. */
 typedef struct ebl_profile_bindings {
@@ -40,6 +46,16 @@ typedef struct ebl_instance {
 	bool own_suggested; /* ours alone: the application must not see the profile that makes current */
 	uint32_t profile_count;
 	ebl_profile_bindings profiles[EBL_MAX_PROFILES];
+
+	/* XR_KHR_convert_timespec_time when the application enabled it: the
+	 * clock for an application without a frame loop. NULL otherwise. */
+	ebl_convert_timespec_fn convert_timespec;
+	/* The application's live action sets (xrCreateActionSet/xrDestroyActionSet),
+	 * under sets_lock; beyond EBL_MAX_TRACKED_SETS, sets_overflow. */
+	pthread_mutex_t sets_lock;
+	uint32_t app_set_count;
+	XrActionSet app_sets[EBL_MAX_TRACKED_SETS];
+	bool sets_overflow;
 } ebl_instance;
 
 /* Calloc'd record registered under `handle`; NULL when the table is full or memory short. */
@@ -48,6 +64,8 @@ ebl_instance *ebl_instance_find(XrInstance handle);
 /* Any registered instance: routes calls on handles the layer has no record of
  * (its record could not be made) down as they would go without the layer. */
 ebl_instance *ebl_instance_any(void);
+/* Every registered instance in turn (cursor starts at 0), NULL at the end. */
+ebl_instance *ebl_instance_next(int *cursor);
 /* Unregisters and frees. */
 void ebl_instance_remove(ebl_instance *instance);
 

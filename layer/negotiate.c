@@ -21,6 +21,8 @@ static const ebl_hook hooks[] = {
 	HOOK(CreateSession),
 	HOOK(DestroySession),
 	HOOK(PollEvent),
+	HOOK(CreateActionSet),
+	HOOK(DestroyActionSet),
 	HOOK(SuggestInteractionProfileBindings),
 	HOOK(AttachSessionActionSets),
 	HOOK(SyncActions),

@@ -41,6 +41,11 @@ ebl_session *ebl_session_of_instance(const ebl_instance *instance, int *cursor)
 	return NULL;
 }
 
+ebl_session *ebl_session_next(int *cursor)
+{
+	return ebl_handle_table_next(&sessions, cursor, NULL);
+}
+
 void ebl_session_remove(ebl_session *session)
 {
 	if (!session)

@@ -16,9 +16,9 @@
 
 #define EBL_MAX_SESSIONS 16
 #define EBL_EVENT_QUEUE 32
-/* An application that has not attached action sets after this many frames is
- * taken never to attach: the layer then attaches its own set alone. */
-#define EBL_ATTACH_ALONE_AFTER_FRAMES 10
+/* The most action sets of the application the layer attaches on its behalf
+ * when it attaches alone (see ebl_actions_frame). */
+#define EBL_MAX_APP_SETS 31
 
 typedef struct ebl_session {
 	XrSession handle;
@@ -33,11 +33,28 @@ typedef struct ebl_session {
 	/* Written by the input hooks, read by whichever thread steps the avatar. */
 	_Atomic bool app_attached;
 	_Atomic bool own_attached; /* our action set is attached (with the app's or alone) */
+	_Atomic bool attached_alone; /* by the layer, before the application attached */
 	_Atomic bool app_synced;   /* the application has called xrSyncActions at least once */
 	_Atomic bool focused;
+	_Atomic bool lost; /* the runtime said XR_ERROR_SESSION_LOST: the avatar stays inactive */
 	bool profile_logged;
 	uint64_t frame_count;
 	XrTime predicted_display_time;
+	XrTime app_time;        /* the newest time the application located the avatar at */
+	_Atomic bool frame_ended; /* the application has called xrEndFrame */
+	/* Attaching alone: FOCUSED time seen through xrWaitFrame, and the
+	 * application's sets attached with ours (its later attach of exactly
+	 * these is answered by the layer). */
+	XrTime focused_from;
+	XrTime focused_time;
+	uint32_t sets_for_app_count;
+	XrActionSet sets_for_app[EBL_MAX_APP_SETS];
+
+	/* The session's shared-memory writer (NULL: not publishing), set and
+	 * read under `lock`; shm_wanted: it would publish if the process's
+	 * block were free. */
+	struct ebl_shm_writer *shm;
+	bool shm_wanted;
 
 	_Atomic bool button_advance;
 	_Atomic bool button_cancel;
@@ -60,6 +77,8 @@ ebl_session *ebl_session_add(ebl_instance *instance, XrSession handle);
 ebl_session *ebl_session_find(XrSession handle);
 /* The n-th registered session of `instance` (for event polling and teardown), or NULL. */
 ebl_session *ebl_session_of_instance(const ebl_instance *instance, int *cursor);
+/* Every registered session, whatever its instance, or NULL at the end. */
+ebl_session *ebl_session_next(int *cursor);
 /* Unregisters and frees the record (not what it owns: see ebl_session_release). */
 void ebl_session_remove(ebl_session *session);
 

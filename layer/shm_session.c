@@ -1,35 +1,46 @@
 #include "shm_session.h"
 
-#include <stdatomic.h>
+#include <errno.h>
 #include <string.h>
 
 #include "hooks.h"
 #include "log.h"
 #include "shm_writer.h"
 
-/* Set up and torn down by begin/end (session creation and destruction, which
- * OpenXR does not run concurrently with that session's frame calls); read by
- * publish. */
-static _Atomic(ebl_session *) owner;
-static ebl_shm_writer *writer;
-static atomic_bool frame_ended;
+/* Creation and destruction of writers, and the hand-over between sessions.
+ * The per-frame path never takes it. */
+static pthread_mutex_t handover_lock = PTHREAD_MUTEX_INITIALIZER;
 
-void ebl_shm_session_begin(ebl_session *session)
+/* With handover_lock held. Returns the errno of the writer's creation. */
+static int start_writer(ebl_session *session)
 {
-	if (!session->instance->config.shared_memory || atomic_load(&owner) != NULL)
-		return;
 	uint32_t ids[EB_JOINT_COUNT];
 	for (uint32_t i = 0; i < EB_JOINT_COUNT; i++)
 		ids[i] = i;
+	ebl_shm_writer *writer;
 	int err = ebl_shm_writer_create(NULL, ids, EB_JOINT_COUNT, &writer);
-	if (err != 0) {
+	if (err != 0)
+		return err;
+	pthread_mutex_lock(&session->lock);
+	session->shm = writer;
+	pthread_mutex_unlock(&session->lock);
+	EBL_INFO("publishing the avatar in shared memory %s", ebl_shm_writer_name(writer));
+	return 0;
+}
+
+void ebl_shm_session_begin(ebl_session *session)
+{
+	if (!session->instance->config.shared_memory)
+		return;
+	pthread_mutex_lock(&handover_lock);
+	session->shm_wanted = true;
+	int err = start_writer(session);
+	pthread_mutex_unlock(&handover_lock);
+	if (err == EBUSY)
+		EBL_INFO("another session of this process publishes to shared memory; this one will when it ends");
+	else if (err != 0)
 		EBL_WARN("cannot create the shared-memory block (%s); the avatar is not published to other processes",
 		         strerror(err));
-		return;
-	}
-	atomic_store(&frame_ended, false);
-	atomic_store(&owner, session);
-	EBL_INFO("publishing the avatar in shared memory %s", ebl_shm_writer_name(writer));
 }
 
 static void publish(ebl_session *session)
@@ -40,38 +51,55 @@ static void publish(ebl_session *session)
 		.time = session->stepped_time,
 		.joints = avatar ? eb_avatar_joints(avatar) : untracked,
 		.calibration_state = avatar ? (uint32_t)eb_avatar_calibration_state(avatar) : 0,
-		.active = avatar && session->step_active && eb_avatar_is_active(avatar),
+		.active = avatar && session->step_active && !session->lost && eb_avatar_is_active(avatar),
 		.body = avatar ? eb_avatar_body(avatar) : (eb_body){0},
 		.skeleton_changed_count = avatar ? eb_avatar_skeleton_changed_count(avatar) : 0,
 	};
-	ebl_shm_writer_publish(writer, &update);
+	ebl_shm_writer_publish(session->shm, &update);
 }
 
 void ebl_shm_session_end_frame(ebl_session *session)
 {
-	if (atomic_load_explicit(&owner, memory_order_acquire) != session)
-		return;
-	atomic_store_explicit(&frame_ended, true, memory_order_relaxed);
-	publish(session);
+	atomic_store_explicit(&session->frame_ended, true, memory_order_relaxed);
+	if (session->shm)
+		publish(session);
 }
 
 void ebl_shm_session_after_sync(ebl_session *session)
 {
-	if (atomic_load_explicit(&owner, memory_order_acquire) != session ||
-	    atomic_load_explicit(&frame_ended, memory_order_relaxed) || session->predicted_display_time <= 0)
+	XrTime time;
+	if (!session->shm_wanted || atomic_load_explicit(&session->frame_ended, memory_order_relaxed) ||
+	    !ebl_session_now(session, &time))
 		return;
 	if (pthread_mutex_trylock(&session->lock) != 0)
 		return;
-	ebl_avatar_update(session, session->predicted_display_time);
-	publish(session);
+	if (session->shm) {
+		ebl_avatar_update(session, time);
+		publish(session);
+	}
 	pthread_mutex_unlock(&session->lock);
 }
 
 void ebl_shm_session_end(ebl_session *session)
 {
-	if (atomic_load(&owner) != session)
-		return;
-	atomic_store(&owner, NULL);
-	ebl_shm_writer_destroy(writer);
-	writer = NULL;
+	pthread_mutex_lock(&handover_lock);
+	pthread_mutex_lock(&session->lock);
+	ebl_shm_writer *writer = session->shm;
+	session->shm = NULL;
+	session->shm_wanted = false;
+	pthread_mutex_unlock(&session->lock);
+	if (writer) {
+		ebl_shm_writer_destroy(writer);
+		int cursor = 0;
+		ebl_session *other;
+		while ((other = ebl_session_next(&cursor))) {
+			if (other != session && other->shm_wanted) {
+				int err = start_writer(other);
+				if (err != 0)
+					EBL_WARN("cannot create the shared-memory block for the next session (%s)", strerror(err));
+				break;
+			}
+		}
+	}
+	pthread_mutex_unlock(&handover_lock);
 }

@@ -1,6 +1,8 @@
-/* The layer's shared-memory publication: one block per process (its name
- * carries the pid), owned by the first session that starts while shared
- * memory is on in the config; it ends with that session. */
+/* The layer's shared-memory publication. The block's name carries the pid,
+ * so a process has one block at a time: the first session that starts while
+ * shared memory is on in the config publishes; when it ends, its block goes
+ * and another live session that wants one starts a
+ * new block. Sequential sessions each publish in turn. */
 #ifndef EBL_SHM_SESSION_H
 #define EBL_SHM_SESSION_H
 
@@ -16,11 +18,13 @@ void ebl_shm_session_begin(ebl_session *session);
  * its newest pose. Allocates nothing, waits for nothing, logs nothing. */
 void ebl_shm_session_end_frame(ebl_session *session);
 
-/* After the application's xrSyncActions: publishes (stepping at the newest
- * predicted display time) only while the session has never ended a frame. */
+/* After every successful xrSyncActions of a session that has never ended a
+ * frame: steps at ebl_session_now and publishes. Allocates nothing, waits
+ * for nothing (the session lock is only tried), logs nothing. */
 void ebl_shm_session_after_sync(ebl_session *session);
 
-/* At session end: the block is closed and its name removed. */
+/* At session end: the block is closed and its name removed; another live
+ * session that wants to publish takes over with a block of its own. */
 void ebl_shm_session_end(ebl_session *session);
 
 #endif

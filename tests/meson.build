@@ -236,6 +236,16 @@ test('layer_example', executable('layer_example_app', 'layer/example_app.c',
 test('layer_example_matches_doc', executable('test_layer_example_doc', 'layer/test_example_doc.c'),
   args: [meson.project_source_root() / 'docs' / 'extension.md', meson.current_source_dir() / 'layer' / 'example_app.c'],
   suite: 'layer')
+# Late attach, no frame loop, sequential sessions, lost sessions, event order (docs/extension.md).
+test('layer_robustness', executable('test_layer_robustness', 'layer/test_robustness.c',
+    include_directories: layer_inc,
+    dependencies: [embody_shm_reader_dep, openxr_loader_dep, cjson_dep, cmocka_dep]),
+  args: [meson.project_build_root() / 'tools' / 'replay-runtime' / 'embody_replay_runtime.json',
+    meson.project_build_root() / 'manifest', meson.current_source_dir() / 'data' / 'cmu_01_01_short.trace.json',
+    embody_client_exe, embody_dump_exe],
+  depends: [embody_layer, replay_runtime, embody_client_exe, embody_dump_exe],
+  env: {'LSAN_OPTIONS': 'suppressions=' + meson.current_source_dir() / 'layer' / 'lsan.supp'},
+  suite: 'layer', timeout: 300, is_parallel: false)
 # Per-frame allocations from the layer's library: none (malloc interposed, so not under ASan).
 if get_option('b_sanitize') == 'none'
   test('layer_frame_allocations', executable('test_layer_frame_allocations', 'layer/test_frame_allocations.c',

@@ -713,17 +713,20 @@ static void sessions_come_and_go_in_one_instance(void **state)
 	XrAvatarTrackerCreateInfoEMBODYX create = {.type = XR_TYPE_AVATAR_TRACKER_CREATE_INFO_EMBODYX};
 	assert_int_equal(app.create_tracker(app.session, &create, &app.tracker), XR_SUCCESS);
 	assert_ptr_not_equal(app.tracker, old);
-	/* this session never attaches action sets: after a few frames the layer attaches its own alone */
+	/* this session never attaches action sets: after 10 s in focus (the
+	 * default wait) the layer attaches its own alone */
 	for (int i = 0; i < 100 && !app.running; i++)
 		stack_app_poll(&app);
 	assert_true(app.running);
 	app.sync_mode = STACK_SYNC_NEVER;
 	int active = 0;
-	for (int i = 0; i < 40 && stack_app_frame(&app); i++) {
+	for (int i = 0; i < 11 * TRACE_RATE + 40 && stack_app_frame(&app); i++) {
 		assert_int_equal(locate(&app, app.stage, app.display_time, joints, &locations), XR_SUCCESS);
-		active += locations.isActive && (joints[EB_JOINT_RIGHT_HAND].locationFlags & XR_SPACE_LOCATION_POSITION_TRACKED_BIT);
+		if (i >= 11 * TRACE_RATE)
+			active += locations.isActive &&
+			          (joints[EB_JOINT_RIGHT_HAND].locationFlags & XR_SPACE_LOCATION_POSITION_TRACKED_BIT);
 	}
-	assert_true(active >= 20);
+	assert_int_equal(active, 40);
 	stack_app_close(&app);
 }
 
