@@ -33,8 +33,8 @@ void ebl_profile_init(ebl_profile *out_profile)
 	out_profile->saved_unix = 0;
 }
 
-static ebl_profile_result fail(ebl_profile_result result, char *err, size_t errlen,
-                               const char *format, ...)
+ebl_profile_result ebl_profile_fail(ebl_profile_result result, char *err, size_t errlen,
+                                    const char *format, ...)
 {
 	if (err && errlen > 0) {
 		va_list args;
@@ -91,32 +91,32 @@ static ebl_profile_result parse_object(const cJSON *root, ebl_profile *out, char
                                        size_t errlen)
 {
 	if (!cJSON_IsObject(root))
-		return fail(EBL_PROFILE_INVALID, err, errlen, "the top level is not a JSON object");
+		return ebl_profile_fail(EBL_PROFILE_INVALID, err, errlen, "the top level is not a JSON object");
 
 	const cJSON *version = cJSON_GetObjectItemCaseSensitive(root, "format_version");
 	if (!version)
-		return fail(EBL_PROFILE_INVALID, err, errlen, "\"format_version\" is missing");
+		return ebl_profile_fail(EBL_PROFILE_INVALID, err, errlen, "\"format_version\" is missing");
 	if (!cJSON_IsNumber(version) || !isfinite(version->valuedouble) ||
 	    version->valuedouble != floor(version->valuedouble) || version->valuedouble < 1.0)
-		return fail(EBL_PROFILE_INVALID, err, errlen,
-		            "\"format_version\" is not a whole number of at least 1");
+		return ebl_profile_fail(EBL_PROFILE_INVALID, err, errlen,
+		                        "\"format_version\" is not a whole number of at least 1");
 	if (version->valuedouble > EBL_PROFILE_FORMAT_VERSION)
-		return fail(EBL_PROFILE_NEWER, err, errlen,
-		            "format_version %.0f is newer than this embody's %d", version->valuedouble,
-		            EBL_PROFILE_FORMAT_VERSION);
+		return ebl_profile_fail(EBL_PROFILE_NEWER, err, errlen,
+		                        "format_version %.0f is newer than this embody's %d",
+		                        version->valuedouble, EBL_PROFILE_FORMAT_VERSION);
 
 	static const char *const lengths[] = {"height", "arm_span"};
 	double values[2];
 	for (int i = 0; i < 2; i++) {
 		const cJSON *item = cJSON_GetObjectItemCaseSensitive(root, lengths[i]);
 		if (!item)
-			return fail(EBL_PROFILE_INVALID, err, errlen, "\"%s\" is missing", lengths[i]);
+			return ebl_profile_fail(EBL_PROFILE_INVALID, err, errlen, "\"%s\" is missing", lengths[i]);
 		if (!cJSON_IsNumber(item))
-			return fail(EBL_PROFILE_INVALID, err, errlen, "\"%s\" is not a number", lengths[i]);
+			return ebl_profile_fail(EBL_PROFILE_INVALID, err, errlen, "\"%s\" is not a number", lengths[i]);
 		if (!plausible(item->valuedouble))
-			return fail(EBL_PROFILE_INVALID, err, errlen,
-			            "\"%s\" = %g m is outside %.1f-%.1f m", lengths[i], item->valuedouble,
-			            EB_BODY_PLAUSIBLE_MIN, EB_BODY_PLAUSIBLE_MAX);
+			return ebl_profile_fail(EBL_PROFILE_INVALID, err, errlen,
+			                        "\"%s\" = %g m is outside %.1f-%.1f m", lengths[i], item->valuedouble,
+			                        EB_BODY_PLAUSIBLE_MIN, EB_BODY_PLAUSIBLE_MAX);
 		values[i] = item->valuedouble;
 	}
 
@@ -124,7 +124,7 @@ static ebl_profile_result parse_object(const cJSON *root, ebl_profile *out, char
 	const cJSON *seated_item = cJSON_GetObjectItemCaseSensitive(root, "seated");
 	if (seated_item) {
 		if (!cJSON_IsBool(seated_item))
-			return fail(EBL_PROFILE_INVALID, err, errlen, "\"seated\" is not true or false");
+			return ebl_profile_fail(EBL_PROFILE_INVALID, err, errlen, "\"seated\" is not true or false");
 		seated = cJSON_IsTrue(seated_item);
 	}
 
@@ -133,8 +133,8 @@ static ebl_profile_result parse_object(const cJSON *root, ebl_profile *out, char
 	if (saved_item) {
 		if (!cJSON_IsString(saved_item) || !saved_item->valuestring ||
 		    !parse_utc(saved_item->valuestring, &saved))
-			return fail(EBL_PROFILE_INVALID, err, errlen,
-			            "\"saved\" is not a UTC time like \"2026-01-31T12:00:00Z\"");
+			return ebl_profile_fail(EBL_PROFILE_INVALID, err, errlen,
+			                        "\"saved\" is not a UTC time like \"2026-01-31T12:00:00Z\"");
 	}
 
 	out->body.height = (float)values[0];
@@ -151,24 +151,25 @@ ebl_profile_result ebl_profile_parse(const char *text, size_t length, ebl_profil
 	if (err && errlen > 0)
 		err[0] = '\0';
 	if (!text || length == 0)
-		return fail(EBL_PROFILE_INVALID, err, errlen, "the file is empty");
+		return ebl_profile_fail(EBL_PROFILE_INVALID, err, errlen, "the file is empty");
 	if (length > EBL_PROFILE_MAX_BYTES)
-		return fail(EBL_PROFILE_INVALID, err, errlen, "%zu bytes is too large for a profile",
-		            length);
+		return ebl_profile_fail(EBL_PROFILE_INVALID, err, errlen, "%zu bytes is too large for a profile",
+		                        length);
 
 	const char *end = NULL;
 	cJSON *root = cJSON_ParseWithLengthOpts(text, length, &end, false);
 	if (!root) {
 		size_t at = end && end >= text ? (size_t)(end - text) : 0;
-		return fail(EBL_PROFILE_INVALID, err, errlen,
-		            "not valid JSON near byte %zu of %zu (truncated or corrupted)", at, length);
+		return ebl_profile_fail(EBL_PROFILE_INVALID, err, errlen,
+		                        "not valid JSON near byte %zu of %zu (truncated or corrupted)", at,
+		                        length);
 	}
 	size_t rest = end && end >= text ? (size_t)(end - text) : length;
 	for (; rest < length; rest++) {
 		if (!isspace((unsigned char)text[rest])) {
 			cJSON_Delete(root);
-			return fail(EBL_PROFILE_INVALID, err, errlen,
-			            "unexpected bytes after the JSON object at byte %zu", rest);
+			return ebl_profile_fail(EBL_PROFILE_INVALID, err, errlen,
+			                        "unexpected bytes after the JSON object at byte %zu", rest);
 		}
 	}
 	ebl_profile parsed;

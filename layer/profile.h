@@ -38,6 +38,11 @@ typedef enum ebl_profile_result {
 
 const char *ebl_profile_result_name(ebl_profile_result result);
 
+/* How the profile functions fail: the message into err when there is room,
+ * and `result` returned. */
+ebl_profile_result ebl_profile_fail(ebl_profile_result result, char *err, size_t errlen,
+                                    const char *format, ...) __attribute__((format(printf, 4, 5)));
+
 /* The default body, not seated, time unknown. */
 void ebl_profile_init(ebl_profile *out_profile);
 

@@ -4,7 +4,6 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <pwd.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -13,18 +12,6 @@
 #include <unistd.h>
 
 #define PROFILE_RELATIVE "embody/profile.json"
-
-static ebl_profile_result fail(ebl_profile_result result, char *err, size_t errlen,
-                               const char *format, ...)
-{
-	if (err && errlen > 0) {
-		va_list args;
-		va_start(args, format);
-		vsnprintf(err, errlen, format, args);
-		va_end(args);
-	}
-	return result;
-}
 
 static bool join(char *out, size_t len, const char *a, const char *b)
 {
@@ -60,28 +47,28 @@ ebl_profile_result ebl_profile_load(const char *path, ebl_profile *out, char *er
 {
 	ebl_profile_init(out);
 	if (!path || !path[0])
-		return fail(EBL_PROFILE_IO_ERROR, err, errlen,
-		            "no profile path (neither XDG_STATE_HOME nor HOME is set): using the "
-		            "default body");
+		return ebl_profile_fail(EBL_PROFILE_IO_ERROR, err, errlen,
+		                        "no profile path (neither XDG_STATE_HOME nor HOME is set): using the "
+		                        "default body");
 	int fd = open(path, O_RDONLY | O_CLOEXEC | O_NOCTTY | O_NONBLOCK);
 	if (fd < 0) {
 		if (errno == ENOENT)
-			return fail(EBL_PROFILE_MISSING, err, errlen,
-			            "no profile at %s yet: using the default body", path);
-		return fail(EBL_PROFILE_IO_ERROR, err, errlen,
-		            "cannot open profile %s (%s): using the default body", path,
-		            strerror(errno));
+			return ebl_profile_fail(EBL_PROFILE_MISSING, err, errlen,
+			                        "no profile at %s yet: using the default body", path);
+		return ebl_profile_fail(EBL_PROFILE_IO_ERROR, err, errlen,
+		                        "cannot open profile %s (%s): using the default body", path,
+		                        strerror(errno));
 	}
 	struct stat st;
 	if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
 		close(fd);
-		return fail(EBL_PROFILE_IO_ERROR, err, errlen,
-		            "profile %s is not a regular file: using the default body", path);
+		return ebl_profile_fail(EBL_PROFILE_IO_ERROR, err, errlen,
+		                        "profile %s is not a regular file: using the default body", path);
 	}
 	char *text = malloc(EBL_PROFILE_MAX_BYTES + 1);
 	if (!text) {
 		close(fd);
-		return fail(EBL_PROFILE_IO_ERROR, err, errlen, "out of memory reading %s", path);
+		return ebl_profile_fail(EBL_PROFILE_IO_ERROR, err, errlen, "out of memory reading %s", path);
 	}
 	size_t length = 0;
 	int read_errno = 0;
@@ -98,21 +85,21 @@ ebl_profile_result ebl_profile_load(const char *path, ebl_profile *out, char *er
 	close(fd);
 	if (read_errno) {
 		free(text);
-		return fail(EBL_PROFILE_IO_ERROR, err, errlen,
-		            "cannot read profile %s (%s): using the default body", path,
-		            strerror(read_errno));
+		return ebl_profile_fail(EBL_PROFILE_IO_ERROR, err, errlen,
+		                        "cannot read profile %s (%s): using the default body", path,
+		                        strerror(read_errno));
 	}
 
 	char why[256];
 	ebl_profile_result result = ebl_profile_parse(text, length, out, why, sizeof(why));
 	free(text);
 	if (result == EBL_PROFILE_INVALID)
-		return fail(result, err, errlen, "profile %s is unusable: %s; using the default body",
-		            path, why);
+		return ebl_profile_fail(result, err, errlen, "profile %s is unusable: %s; using the default body",
+		                        path, why);
 	if (result == EBL_PROFILE_NEWER)
-		return fail(result, err, errlen,
-		            "profile %s: %s; using the default body and leaving the file as it is",
-		            path, why);
+		return ebl_profile_fail(result, err, errlen,
+		                        "profile %s: %s; using the default body and leaving the file as it is",
+		                        path, why);
 	if (err && errlen > 0)
 		err[0] = '\0';
 	return result;
@@ -185,52 +172,53 @@ ebl_profile_result ebl_profile_save(const char *path, const ebl_profile *profile
 	if (err && errlen > 0)
 		err[0] = '\0';
 	if (!path || !path[0])
-		return fail(EBL_PROFILE_IO_ERROR, err, errlen, "no profile path: the body is not saved");
+		return ebl_profile_fail(EBL_PROFILE_IO_ERROR, err, errlen,
+		                        "no profile path: the body is not saved");
 
 	ebl_profile stamped = *profile;
 	if (stamped.saved_unix == 0)
 		stamped.saved_unix = (int64_t)time(NULL);
 	char *text = ebl_profile_format(&stamped);
 	if (!text)
-		return fail(EBL_PROFILE_INVALID, err, errlen,
-		            "refusing to save an implausible body (height %g m, arm span %g m) to %s",
-		            (double)profile->body.height, (double)profile->body.arm_span, path);
+		return ebl_profile_fail(EBL_PROFILE_INVALID, err, errlen,
+		                        "refusing to save an implausible body (height %g m, arm span %g m) to %s",
+		                        (double)profile->body.height, (double)profile->body.arm_span, path);
 
 	ebl_profile existing;
 	char why[512];
 	ebl_profile_result old = ebl_profile_load(path, &existing, why, sizeof(why));
 	if (old == EBL_PROFILE_NEWER) {
 		free(text);
-		return fail(EBL_PROFILE_NEWER, err, errlen,
-		            "not saving: %s was written by a newer embody and is kept", path);
+		return ebl_profile_fail(EBL_PROFILE_NEWER, err, errlen,
+		                        "not saving: %s was written by a newer embody and is kept", path);
 	}
 	if (old == EBL_PROFILE_IO_ERROR) {
 		free(text);
-		return fail(EBL_PROFILE_IO_ERROR, err, errlen,
-		            "not saving over a profile that cannot be read: %s", why);
+		return ebl_profile_fail(EBL_PROFILE_IO_ERROR, err, errlen,
+		                        "not saving over a profile that cannot be read: %s", why);
 	}
 
 	int error = make_parents(path);
 	if (error) {
 		free(text);
-		return fail(EBL_PROFILE_IO_ERROR, err, errlen,
-		            "cannot create the folder for %s (%s): the body is not saved", path,
-		            strerror(error));
+		return ebl_profile_fail(EBL_PROFILE_IO_ERROR, err, errlen,
+		                        "cannot create the folder for %s (%s): the body is not saved", path,
+		                        strerror(error));
 	}
 
 	char temp[4096];
 	int n = snprintf(temp, sizeof(temp), "%s.XXXXXX", path);
 	if (n < 0 || (size_t)n >= sizeof(temp)) {
 		free(text);
-		return fail(EBL_PROFILE_IO_ERROR, err, errlen, "profile path too long: %s", path);
+		return ebl_profile_fail(EBL_PROFILE_IO_ERROR, err, errlen, "profile path too long: %s", path);
 	}
 	int fd = mkstemp(temp);
 	if (fd < 0) {
 		error = errno;
 		free(text);
-		return fail(EBL_PROFILE_IO_ERROR, err, errlen,
-		            "cannot create a temporary file next to %s (%s): the body is not saved",
-		            path, strerror(error));
+		return ebl_profile_fail(EBL_PROFILE_IO_ERROR, err, errlen,
+		                        "cannot create a temporary file next to %s (%s): the body is not saved",
+		                        path, strerror(error));
 	}
 	fchmod(fd, 0600);
 	error = write_all(fd, text, strlen(text));
@@ -243,9 +231,9 @@ ebl_profile_result ebl_profile_save(const char *path, const ebl_profile *profile
 		error = errno;
 	if (error) {
 		unlink(temp);
-		return fail(EBL_PROFILE_IO_ERROR, err, errlen,
-		            "cannot write %s (%s): the previous profile is unchanged", temp,
-		            strerror(error));
+		return ebl_profile_fail(EBL_PROFILE_IO_ERROR, err, errlen,
+		                        "cannot write %s (%s): the previous profile is unchanged", temp,
+		                        strerror(error));
 	}
 
 	if (old == EBL_PROFILE_INVALID) {
@@ -257,13 +245,13 @@ ebl_profile_result ebl_profile_save(const char *path, const ebl_profile *profile
 	if (rename(temp, path) != 0) {
 		error = errno;
 		unlink(temp);
-		return fail(EBL_PROFILE_IO_ERROR, err, errlen,
-		            "cannot replace %s (%s): the previous profile is unchanged", path,
-		            strerror(error));
+		return ebl_profile_fail(EBL_PROFILE_IO_ERROR, err, errlen,
+		                        "cannot replace %s (%s): the previous profile is unchanged", path,
+		                        strerror(error));
 	}
 	sync_folder_of(path);
 	if (old == EBL_PROFILE_INVALID)
-		fail(EBL_PROFILE_OK, err, errlen, "replaced the unusable profile %s (kept as %s.bad)",
+		ebl_profile_fail(EBL_PROFILE_OK, err, errlen, "replaced the unusable profile %s (kept as %s.bad)",
 		     path, path);
 	return EBL_PROFILE_OK;
 }
@@ -278,17 +266,17 @@ ebl_profile_result ebl_profile_forget(const char *path, char *err, size_t errlen
 	if (old == EBL_PROFILE_MISSING)
 		return EBL_PROFILE_OK;
 	if (old == EBL_PROFILE_NEWER)
-		return fail(EBL_PROFILE_NEWER, err, errlen,
-		            "not resetting: %s was written by a newer embody and is kept", path);
+		return ebl_profile_fail(EBL_PROFILE_NEWER, err, errlen,
+		                        "not resetting: %s was written by a newer embody and is kept", path);
 	if (old == EBL_PROFILE_IO_ERROR)
-		return fail(EBL_PROFILE_IO_ERROR, err, errlen, "cannot reset the profile: %s", why);
+		return ebl_profile_fail(EBL_PROFILE_IO_ERROR, err, errlen, "cannot reset the profile: %s", why);
 	char kept[4096];
 	int n = snprintf(kept, sizeof(kept), "%s.old", path);
 	if (n < 0 || (size_t)n >= sizeof(kept))
-		return fail(EBL_PROFILE_IO_ERROR, err, errlen, "profile path too long: %s", path);
+		return ebl_profile_fail(EBL_PROFILE_IO_ERROR, err, errlen, "profile path too long: %s", path);
 	if (rename(path, kept) != 0)
-		return fail(EBL_PROFILE_IO_ERROR, err, errlen, "cannot move %s aside (%s)", path,
-		            strerror(errno));
+		return ebl_profile_fail(EBL_PROFILE_IO_ERROR, err, errlen, "cannot move %s aside (%s)", path,
+		                        strerror(errno));
 	sync_folder_of(path);
 	return EBL_PROFILE_OK;
 }
