@@ -28,8 +28,11 @@ static void observe(ebl_instance *instance, const XrEventDataBuffer *event)
 	if (event->type == XR_TYPE_EVENT_DATA_SESSION_STATE_CHANGED) {
 		const XrEventDataSessionStateChanged *changed = (const XrEventDataSessionStateChanged *)event;
 		ebl_session *session = ebl_session_find(changed->session);
-		if (session && session->instance == instance)
+		if (session && session->instance == instance) {
 			session->focused = changed->state == XR_SESSION_STATE_FOCUSED;
+			if (changed->state == XR_SESSION_STATE_LOSS_PENDING)
+				ebl_session_note_result(session, XR_ERROR_SESSION_LOST);
+		}
 	} else if (event->type == XR_TYPE_EVENT_DATA_INTERACTION_PROFILE_CHANGED) {
 		const XrEventDataInteractionProfileChanged *changed = (const XrEventDataInteractionProfileChanged *)event;
 		ebl_session *session = ebl_session_find(changed->session);

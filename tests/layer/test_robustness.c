@@ -266,8 +266,9 @@ static void late_attach_within_default_wait_succeeds(void **state)
 	app a;
 	app_open(&a, true);
 	app_begin(&a);
-	assert_false(run_unattached(&a, 3 * TRACE_RATE)); /* no input yet: head-only avatar, arms relaxed */
+	bool arm_before = run_unattached(&a, 3 * TRACE_RATE);
 	XR_OK(app_attach(&a));
+	assert_false(arm_before); /* no input before: head-only avatar, arms relaxed */
 	for (int i = 0; i < 5; i++)
 		assert_true(app_frame(&a, true));
 	assert_app_input_works(&a);
@@ -287,9 +288,11 @@ static void late_attach_after_layer_attached_alone_succeeds(void **state)
 	app a;
 	app_open(&a, true);
 	app_begin(&a);
-	assert_false(run_unattached(&a, TRACE_RATE)); /* 1 s: still waiting */
-	assert_true(run_unattached(&a, 2 * TRACE_RATE)); /* 3 s: attached alone, arms follow the controllers */
+	bool arm_at_1s = run_unattached(&a, TRACE_RATE);
+	bool arm_at_3s = run_unattached(&a, 2 * TRACE_RATE);
 	XR_OK(app_attach(&a));
+	assert_false(arm_at_1s); /* still waiting */
+	assert_true(arm_at_3s);  /* attached alone, arms follow the controllers */
 	for (int i = 0; i < 5; i++)
 		assert_true(app_frame(&a, true));
 	assert_int_equal(a.sync_result, XR_SUCCESS);
@@ -322,11 +325,11 @@ static void attach_alone_can_be_switched_off(void **state)
 	app a;
 	app_open(&a, true);
 	app_begin(&a);
-	assert_false(run_unattached(&a, 15 * TRACE_RATE));
+	bool arm = run_unattached(&a, 15 * TRACE_RATE);
 	XR_OK(app_attach(&a));
+	assert_false(arm);
 	assert_true(app_frame(&a, true));
 	assert_app_input_works(&a);
-	bool arm = false;
 	assert_true(avatar_at(&a, a.display_time, &arm));
 	assert_true(arm);
 	app_close(&a);
