@@ -246,6 +246,11 @@ test('layer_robustness', executable('test_layer_robustness', 'layer/test_robustn
   depends: [embody_layer, replay_runtime, embody_client_exe, embody_dump_exe],
   env: {'LSAN_OPTIONS': 'suppressions=' + meson.current_source_dir() / 'layer' / 'lsan.supp'},
   suite: 'layer', timeout: 300, is_parallel: false)
+# Sessions alive at once hand the shared-memory block over (layer/shm_session.c without the loader).
+test('layer_shm_sessions', executable('test_layer_shm_sessions', 'layer/test_shm_sessions.c',
+    '../layer/shm_session.c', '../layer/session.c', '../layer/handle_table.c',
+    dependencies: [layer_internal_dep, layer_shm_dep, embody_shm_reader_dep, cmocka_dep]),
+  suite: 'layer', is_parallel: false)
 # Per-frame allocations from the layer's library: none (malloc interposed, so not under ASan).
 if get_option('b_sanitize') == 'none'
   test('layer_frame_allocations', executable('test_layer_frame_allocations', 'layer/test_frame_allocations.c',
