@@ -533,14 +533,7 @@ static void test_solver_calibrates_on_the_segment(void **state)
 		for (size_t k = 0; k < t->frame_count && t->frames[k].time < all[i].info.motion_start; k++) {
 			const ebt_frame *f = &t->frames[k];
 			eb_input in;
-			memset(&in, 0, sizeof(in));
-			in.head = f->head.pose;
-			in.head_valid = f->head.valid;
-			for (int side = 0; side < EB_SIDE_COUNT; side++) {
-				in.grip[side] = f->hands[side].grip.pose;
-				in.grip_valid[side] = f->hands[side].grip.valid;
-			}
-			in.buttons[EB_BUTTON_RIGHT_A] = f->hands[EB_SIDE_RIGHT].buttons.primary;
+			ebt_frame_to_input(f, &in);
 			eb_avatar_step(avatar, &in, k == 0 ? 0.0f : (float)(f->time - t->frames[k - 1].time));
 			eb_calibration_event e;
 			while (eb_avatar_poll_calibration_event(avatar, &e)) {

@@ -47,19 +47,6 @@ static joint_errors measure(const eb_avatar *avatar, const ebt_frame *frame)
 	return e;
 }
 
-static void input_from_frame(const ebt_frame *f, eb_input *out)
-{
-	memset(out, 0, sizeof(*out));
-	out->head = f->head.pose;
-	out->head_valid = f->head.valid;
-	for (int s = 0; s < EB_SIDE_COUNT; s++) {
-		out->grip[s] = f->hands[s].grip.pose;
-		out->grip_valid[s] = f->hands[s].grip.valid;
-	}
-	out->buttons[EB_BUTTON_RIGHT_A] = f->hands[EB_SIDE_RIGHT].buttons.primary;
-	out->buttons[EB_BUTTON_RIGHT_B] = f->hands[EB_SIDE_RIGHT].buttons.secondary;
-}
-
 static void calibrate_on(const char *name)
 {
 	char path[256], err[BVH_ERR_SIZE + 64];
@@ -86,7 +73,7 @@ static void calibrate_on(const char *name)
 	for (size_t i = 0; i < trace.frame_count; i++) {
 		const ebt_frame *f = &trace.frames[i];
 		eb_input input;
-		input_from_frame(f, &input);
+		ebt_frame_to_input(f, &input);
 		float dt = i ? (float)(f->time - trace.frames[i - 1].time) : 0.0f;
 		eb_avatar_step(avatar, &input, dt);
 		if (!seen_before && f->time >= BVH_CALIBRATION_PRESS_ADVANCE - 0.05) {

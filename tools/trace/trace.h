@@ -104,6 +104,11 @@ size_t ebt_trace_frame_at(const ebt_trace *trace, double time);
 /* Duration from the first to the last frame's time, seconds. */
 double ebt_trace_duration(const ebt_trace *trace);
 
+/* The frame as the solver's input, as the layer reads it: head and grip
+ * poses with their validity, and every button the solver knows (right A/B
+ * are primary/secondary, left X/Y likewise, left menu, both trigger clicks). */
+void ebt_frame_to_input(const ebt_frame *frame, eb_input *out_input);
+
 #ifdef __cplusplus
 }
 #endif
