@@ -56,6 +56,7 @@ static int close_live_instance(void **state)
 		xrDestroyInstance(live_instance);
 	live_instance = XR_NULL_HANDLE;
 	unsetenv("EMBODY_REPLAY_FAIL");
+	unsetenv("EMBODY_REPLAY_INPUT_NOW");
 	return 0;
 }
 
@@ -399,7 +400,9 @@ static void no_frame_loop_client_publishes_every_sync(void **state)
 	char out[700];
 	snprintf(out, sizeof(out), "%s/client.jsonl", work_dir);
 	const char *argv[] = {client_path, "--no-frame-loop", "--avatar", "--frames", "180", NULL};
+	setenv("EMBODY_REPLAY_INPUT_NOW", "1", 1); /* the trace's A presses (0.5 s, 1.0 s) reach it */
 	pid_t client = spawn(argv, out);
+	unsetenv("EMBODY_REPLAY_INPUT_NOW");
 	sleep_ms(700);
 	cJSON *first = dump_once(client);
 	sleep_ms(500);
@@ -420,7 +423,7 @@ static void no_frame_loop_client_publishes_every_sync(void **state)
 	FILE *f = fopen(out, "r");
 	assert_non_null(f);
 	static char line[1 << 16];
-	int lines = 0, active = 0;
+	int lines = 0, active = 0, pressed = 0, calibrating = 0;
 	double last_time = 0;
 	while (fgets(line, sizeof(line), f)) {
 		cJSON *json = cJSON_Parse(line);
@@ -432,12 +435,19 @@ static void no_frame_loop_client_publishes_every_sync(void **state)
 		cJSON *avatar = cJSON_GetObjectItem(json, "avatar");
 		assert_true(cJSON_IsObject(avatar));
 		active += cJSON_IsTrue(cJSON_GetObjectItem(avatar, "active"));
+		calibrating += strcmp(cJSON_GetObjectItem(avatar, "calibration")->valuestring, "idle_uncalibrated") != 0;
+		cJSON *primary = cJSON_GetObjectItem(cJSON_GetObjectItem(cJSON_GetObjectItem(json, "actions"), "primary"),
+		                                     "right");
+		pressed += cJSON_IsTrue(cJSON_GetObjectItem(primary, "state"));
 		cJSON_Delete(json);
 		lines++;
 	}
 	fclose(f);
 	assert_int_equal(lines, 180);
 	assert_int_equal(active, 180);
+	/* the client sees A pressed, and the layer, reading its buttons after each sync, starts calibrating */
+	assert_true(pressed > 0);
+	assert_true(calibrating > 0);
 }
 
 /* ---- shared memory, sequential sessions */
@@ -600,6 +610,7 @@ static int group_setup(void **state)
 	unsetenv("EMBODY_REPLAY_LOOP");
 	unsetenv("EMBODY_REPLAY_CONTROLLER");
 	unsetenv("EMBODY_REPLAY_FAIL");
+	unsetenv("EMBODY_REPLAY_INPUT_NOW");
 	unsetenv("EMBODY_ENABLE");
 	unsetenv("EMBODY_DISABLE");
 	return 0;

@@ -556,10 +556,10 @@ static XrResult sync_actions(XrSession session, const XrActionsSyncInfo *info)
 				b->live = false;
 		}
 	}
-	/* an application without a frame loop reads the input of the moment
-	 * from its second sync on (the first, as every sync before any wait, at t0) */
+	/* before any xrWaitFrame: t0, or with EMBODY_REPLAY_INPUT_NOW the moment
+	 * of the sync from the session's second sync on */
 	XrTime now = s->frames_waited > 0 ? s->last_display
-	             : s->calls[EBR_FAIL_SYNC_ACTIONS] > 1 ? ebr_now() : s->t0;
+	             : inst->input_now && s->calls[EBR_FAIL_SYNC_ACTIONS] > 1 ? ebr_now() : s->t0;
 	ebt_frame f;
 	ebr_session_sample(s, now, &f);
 	for (uint32_t k = 0; k < s->attached_count; k++)
