@@ -76,6 +76,30 @@ static void options_at_file_rate(const bvh_file *f, bvh_convert_options *o)
 	o->rate = 1.0 / f->frame_time;
 }
 
+/* The default synthetic file and the default conversion at 30 Hz. */
+static void synth_at_30hz(synth_options *s, bvh_convert_options *o)
+{
+	synth_defaults(s);
+	bvh_convert_options_init_default(o);
+	o->rate = 30.0;
+}
+
+/* The synthetic file parses but does not convert, for a reason containing `why`. */
+static void assert_synth_refused(const synth_options *s, const bvh_convert_options *o, const char *why)
+{
+	char *text = synth_bvh(s);
+	bvh_file f;
+	char err[BVH_ERR_SIZE];
+	assert_true(bvh_parse(text, strlen(text), &f, err, sizeof(err)));
+	ebt_trace t;
+	assert_false(bvh_to_trace(&f, NULL, o, &t, NULL, err, sizeof(err)));
+	if (strstr(err, why) == NULL)
+		fail_msg("refused for \"%s\", not for \"%s\"", err, why);
+	assert_int_equal(t.frame_count, 0);
+	bvh_file_fini(&f);
+	free(text);
+}
+
 /* The rotation angle from a to b, precise for small angles too. */
 static float angle_between(const versor a, const versor b)
 {
@@ -250,10 +274,8 @@ static void test_naming_styles_give_the_same_truth(void **state)
 {
 	(void)state;
 	bvh_convert_options o;
-	bvh_convert_options_init_default(&o);
-	o.rate = 30.0;
 	synth_options s;
-	synth_defaults(&s);
+	synth_at_30hz(&s, &o);
 	converted base = {0};
 	convert_synth(&s, &o, &base);
 	assert_string_equal(base.info.mapping.preset, "cmu");
@@ -299,10 +321,8 @@ static void test_channel_orders_give_the_same_truth(void **state)
 {
 	(void)state;
 	bvh_convert_options o;
-	bvh_convert_options_init_default(&o);
-	o.rate = 30.0;
 	synth_options s;
-	synth_defaults(&s);
+	synth_at_30hz(&s, &o);
 	converted base = {0};
 	convert_synth(&s, &o, &base);
 	static const char *const orders[] = {"XYZ", "YXZ", "ZYX"};
@@ -323,10 +343,8 @@ static void test_rest_axes_give_the_same_truth(void **state)
 {
 	(void)state;
 	bvh_convert_options o;
-	bvh_convert_options_init_default(&o);
-	o.rate = 30.0;
 	synth_options s;
-	synth_defaults(&s);
+	synth_at_30hz(&s, &o);
 	converted base = {0};
 	convert_synth(&s, &o, &base);
 	assert_true(base.info.reference_is_rest);
@@ -368,10 +386,8 @@ static void test_units_are_detected(void **state)
 {
 	(void)state;
 	bvh_convert_options o;
-	bvh_convert_options_init_default(&o);
-	o.rate = 30.0;
 	synth_options s;
-	synth_defaults(&s);
+	synth_at_30hz(&s, &o);
 	converted m = {0}, cm = {0};
 	convert_synth(&s, &o, &m);
 	s.units_per_metre = 100.0f;
@@ -392,16 +408,7 @@ static void test_units_are_detected(void **state)
 	/* a skeleton of no human size in any unit is refused, not guessed */
 	o.units = BVH_UNITS_AUTO;
 	s.units_per_metre = 3.0f;
-	char *text = synth_bvh(&s);
-	bvh_file f;
-	char err[BVH_ERR_SIZE];
-	assert_true(bvh_parse(text, strlen(text), &f, err, sizeof(err)));
-	ebt_trace t;
-	assert_false(bvh_to_trace(&f, NULL, &o, &t, NULL, err, sizeof(err)));
-	assert_non_null(strstr(err, "cannot tell the file's units"));
-	assert_int_equal(t.frame_count, 0);
-	bvh_file_fini(&f);
-	free(text);
+	assert_synth_refused(&s, &o, "cannot tell the file's units");
 	release(&m);
 }
 
@@ -559,10 +566,8 @@ static void test_resampling(void **state)
 {
 	(void)state;
 	bvh_convert_options o;
-	bvh_convert_options_init_default(&o);
-	o.rate = 30.0;
 	synth_options s;
-	synth_defaults(&s);
+	synth_at_30hz(&s, &o);
 	converted slow = {0}, fast = {0};
 	convert_synth(&s, &o, &slow);
 	o.rate = 90.0;
@@ -591,13 +596,11 @@ static void test_clip_window(void **state)
 {
 	(void)state;
 	bvh_convert_options o;
-	bvh_convert_options_init_default(&o);
-	o.rate = 30.0;
+	synth_options s;
+	synth_at_30hz(&s, &o);
 	o.start = 6.0 * SYNTH_FRAME_TIME;
 	o.duration = 10.0 * SYNTH_FRAME_TIME;
 	o.calibration = false;
-	synth_options s;
-	synth_defaults(&s);
 	converted c = {0};
 	convert_synth(&s, &o, &c);
 	assert_int_equal(c.trace.frame_count, 11);
@@ -616,15 +619,7 @@ static void test_clip_window(void **state)
 	release(&c);
 
 	o.start = 100.0;
-	char *text = synth_bvh(&s);
-	bvh_file f;
-	char err[BVH_ERR_SIZE];
-	assert_true(bvh_parse(text, strlen(text), &f, err, sizeof(err)));
-	ebt_trace t;
-	assert_false(bvh_to_trace(&f, NULL, &o, &t, NULL, err, sizeof(err)));
-	assert_non_null(strstr(err, "past its end"));
-	bvh_file_fini(&f);
-	free(text);
+	assert_synth_refused(&s, &o, "past its end");
 }
 
 static void test_mapping_file(void **state)
