@@ -286,6 +286,11 @@ void ebr_session_destroy(ebr_session *session);
 /* 0 for XR_NULL_PATH, 1 + i for the action's i-th subaction path, -1 when the
  * path is not one of them. */
 int ebr_action_subaction_index(const ebr_action *action, XrPath path);
+/* ebr_action_subaction_index with the errors of a function given an action
+ * and a subaction path: XR_ERROR_PATH_INVALID for a path never made,
+ * XR_ERROR_PATH_UNSUPPORTED for one the action did not declare. */
+XrResult ebr_action_subaction(const ebr_instance *instance, const ebr_action *action, XrPath path,
+                              int *out_index);
 
 /* ---- spaces (runtime_spaces.c) */
 

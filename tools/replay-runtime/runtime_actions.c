@@ -58,6 +58,15 @@ int ebr_action_subaction_index(const ebr_action *action, XrPath path)
 	return -1;
 }
 
+XrResult ebr_action_subaction(const ebr_instance *instance, const ebr_action *action, XrPath path,
+                              int *out_index)
+{
+	if (path != XR_NULL_PATH && ebr_path_string(&instance->paths, path) == NULL)
+		return XR_ERROR_PATH_INVALID;
+	*out_index = ebr_action_subaction_index(action, path);
+	return *out_index < 0 ? XR_ERROR_PATH_UNSUPPORTED : XR_SUCCESS;
+}
+
 static bool set_attached_to(const ebr_session *s, const ebr_action_set *set)
 {
 	for (uint32_t i = 0; i < s->attached_count; i++)
@@ -590,14 +599,11 @@ static XrResult get_state(XrSession session, const XrActionStateGetInfo *info,
 		return XR_ERROR_ACTION_TYPE_MISMATCH;
 	if (!set_attached_to(s, a->set))
 		return XR_ERROR_ACTIONSET_NOT_ATTACHED;
-	if (info->subactionPath != XR_NULL_PATH &&
-	    ebr_path_string(&s->instance->paths, info->subactionPath) == NULL)
-		return XR_ERROR_PATH_INVALID;
-	int index = ebr_action_subaction_index(a, info->subactionPath);
-	if (index < 0)
-		return XR_ERROR_PATH_UNSUPPORTED;
-	*out_state = &a->states[index];
-	return XR_SUCCESS;
+	int index;
+	XrResult r = ebr_action_subaction(s->instance, a, info->subactionPath, &index);
+	if (r == XR_SUCCESS)
+		*out_state = &a->states[index];
+	return r;
 }
 
 static XrResult get_boolean(XrSession session, const XrActionStateGetInfo *info,
@@ -782,11 +788,10 @@ static XrResult haptic_check(XrSession session, const XrHapticActionInfo *info)
 		return XR_ERROR_ACTION_TYPE_MISMATCH;
 	if (!set_attached_to(s, a->set))
 		return XR_ERROR_ACTIONSET_NOT_ATTACHED;
-	if (info->subactionPath != XR_NULL_PATH &&
-	    ebr_path_string(&s->instance->paths, info->subactionPath) == NULL)
-		return XR_ERROR_PATH_INVALID;
-	if (ebr_action_subaction_index(a, info->subactionPath) < 0)
-		return XR_ERROR_PATH_UNSUPPORTED;
+	int index;
+	XrResult r = ebr_action_subaction(s->instance, a, info->subactionPath, &index);
+	if (r != XR_SUCCESS)
+		return r;
 	return s->state == XR_SESSION_STATE_FOCUSED ? XR_SUCCESS : XR_SESSION_NOT_FOCUSED;
 }
 

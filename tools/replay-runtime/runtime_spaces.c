@@ -317,12 +317,10 @@ static XrResult create_action_space(XrSession session, const XrActionSpaceCreate
 		return XR_ERROR_VALIDATION_FAILURE;
 	if (a->type != XR_ACTION_TYPE_POSE_INPUT)
 		return XR_ERROR_ACTION_TYPE_MISMATCH;
-	if (info->subactionPath != XR_NULL_PATH &&
-	    ebr_path_string(&s->instance->paths, info->subactionPath) == NULL)
-		return XR_ERROR_PATH_INVALID;
-	int index = ebr_action_subaction_index(a, info->subactionPath);
-	if (index < 0)
-		return XR_ERROR_PATH_UNSUPPORTED;
+	int index;
+	XrResult r = ebr_action_subaction(s->instance, a, info->subactionPath, &index);
+	if (r != XR_SUCCESS)
+		return r;
 	if (!ebr_pose_is_valid(&info->poseInActionSpace))
 		return XR_ERROR_POSE_INVALID;
 	ebr_space *sp = ebr_object_create(s->instance, EBR_TYPE_SPACE, sizeof(*sp));
