@@ -802,6 +802,8 @@ static void test_strings_and_time_conversion(void **state)
 	char sbuf[XR_MAX_STRUCTURE_NAME_SIZE];
 	XR_OK(xrStructureTypeToString(inst, XR_TYPE_SPACE_LOCATION, sbuf));
 	assert_string_equal(sbuf, "XR_TYPE_SPACE_LOCATION");
+	XR_OK(xrStructureTypeToString(inst, (XrStructureType)1234567, sbuf));
+	assert_string_equal(sbuf, "XR_UNKNOWN_STRUCTURE_TYPE_1234567");
 	PFN_xrConvertTimespecTimeToTimeKHR to_time = NULL;
 	PFN_xrConvertTimeToTimespecTimeKHR to_timespec = NULL;
 	XR_OK(xrGetInstanceProcAddr(inst, "xrConvertTimespecTimeToTimeKHR",

@@ -304,8 +304,10 @@ static const char *structure_name(XrStructureType value)
 	}
 }
 
-static XrResult XRAPI_CALL ebr_xrResultToString(XrInstance instance, XrResult value,
-                                                char buffer[XR_MAX_RESULT_STRING_SIZE])
+/* xrResultToString and xrStructureTypeToString: the enum's name, or for a
+ * value the headers do not name, `unknown` followed by the number. */
+static XrResult enum_string(XrInstance instance, const char *name, const char *unknown, int value,
+                            char *buffer, size_t size)
 {
 	ebr_lock();
 	bool valid = ebr_handle_get(EBR_HANDLE(instance), EBR_TYPE_INSTANCE) != NULL;
@@ -314,33 +316,27 @@ static XrResult XRAPI_CALL ebr_xrResultToString(XrInstance instance, XrResult va
 		return XR_ERROR_HANDLE_INVALID;
 	if (buffer == NULL)
 		return XR_ERROR_VALIDATION_FAILURE;
-	const char *name = result_name(value);
 	if (name != NULL)
-		snprintf(buffer, XR_MAX_RESULT_STRING_SIZE, "%s", name);
+		snprintf(buffer, size, "%s", name);
 	else
-		snprintf(buffer, XR_MAX_RESULT_STRING_SIZE, "XR_UNKNOWN_%s_%d",
-		         value >= 0 ? "SUCCESS" : "FAILURE", (int)value);
+		snprintf(buffer, size, "%s%d", unknown, value);
 	return XR_SUCCESS;
+}
+
+static XrResult XRAPI_CALL ebr_xrResultToString(XrInstance instance, XrResult value,
+                                                char buffer[XR_MAX_RESULT_STRING_SIZE])
+{
+	return enum_string(instance, result_name(value),
+	                   value >= 0 ? "XR_UNKNOWN_SUCCESS_" : "XR_UNKNOWN_FAILURE_", (int)value,
+	                   buffer, XR_MAX_RESULT_STRING_SIZE);
 }
 
 static XrResult XRAPI_CALL ebr_xrStructureTypeToString(XrInstance instance,
                                                        XrStructureType value,
                                                        char buffer[XR_MAX_STRUCTURE_NAME_SIZE])
 {
-	ebr_lock();
-	bool valid = ebr_handle_get(EBR_HANDLE(instance), EBR_TYPE_INSTANCE) != NULL;
-	ebr_unlock();
-	if (!valid)
-		return XR_ERROR_HANDLE_INVALID;
-	if (buffer == NULL)
-		return XR_ERROR_VALIDATION_FAILURE;
-	const char *name = structure_name(value);
-	if (name != NULL)
-		snprintf(buffer, XR_MAX_STRUCTURE_NAME_SIZE, "%s", name);
-	else
-		snprintf(buffer, XR_MAX_STRUCTURE_NAME_SIZE, "XR_UNKNOWN_STRUCTURE_TYPE_%d",
-		         (int)value);
-	return XR_SUCCESS;
+	return enum_string(instance, structure_name(value), "XR_UNKNOWN_STRUCTURE_TYPE_", (int)value,
+	                   buffer, XR_MAX_STRUCTURE_NAME_SIZE);
 }
 
 /* ---- system */
