@@ -15,7 +15,10 @@ static void perpendicular(const vec3 v, const vec3 u, vec3 out_v)
 	glm_vec3_muladds((float *)u, -glm_vec3_dot((float *)v, (float *)u), out_v);
 }
 
-/* Halvings of the turn back toward the prior: 1/64 of it at most short of the limit. */
+/* Directions probed around the elbow's circle for an allowed swivel when the
+ * wanted one is not, and the halvings from the nearest allowed one toward it
+ * (ending within 30/64 deg of the limit). */
+#define EB_SWIVEL_PROBES 12
 #define EB_SWIVEL_BISECTIONS 6
 
 /* An arm reaching along u with the shoulder's angle off that line fixed;
@@ -90,29 +93,49 @@ void eb_swivel_pole(const eb_arm_goal *goal, vec3 out_pole)
 
 	/* the wanted elbow may need more shoulder than there is (a hand held in
 	 * a way no arm of these limits holds it, e.g. a controller in the other
-	 * hand): then the wrist would miss. Keep the wrist: turn back toward the
-	 * prior only as far as the shoulder needs. */
+	 * hand, or a prior that no far reach allows): then the wrist would miss.
+	 * Keep the wrist: turn the swivel only as far as the shoulder needs. */
 	arm_shape shape = {.u = {u[0], u[1], u[2]}};
 	shape.cos_shoulder = cos_shoulder;
 	shape.sin_shoulder = radius / l1;
-	if (!within_shoulder(goal, &shape, want) && prior_norm > 1e-4f) {
-		vec3 from, across, n;
-		glm_vec3_scale(prior, 1.0f / prior_norm, from);
-		if (!within_shoulder(goal, &shape, from))
-			return;
-		glm_vec3_cross(u, from, across);
-		float angle = atan2f(glm_vec3_dot(want, across), glm_vec3_dot(want, from));
-		float good = 0.0f, bad = 1.0f;
+	if (!within_shoulder(goal, &shape, want)) {
+		/* the allowed swivel nearest the wanted one: the nearest allowed
+		 * of EB_SWIVEL_PROBES around the circle (else the prior's), then
+		 * halvings toward the wanted one up to the limit */
+		vec3 across, n;
+		glm_vec3_cross(u, want, across);
+		float anchor = 0.0f;
+		for (int k = 1; k <= EB_SWIVEL_PROBES / 2 && anchor == 0.0f; k++) {
+			for (int sign = -1; sign <= 1; sign += 2) {
+				float angle = sign * k * (2.0f * GLM_PIf / EB_SWIVEL_PROBES);
+				turn(want, across, angle, n);
+				if (within_shoulder(goal, &shape, n)) {
+					anchor = angle;
+					break;
+				}
+			}
+		}
+		if (anchor == 0.0f && prior_norm > 1e-4f) {
+			/* an allowed range narrower than the probes' spacing */
+			glm_vec3_scale(prior, 1.0f / prior_norm, n);
+			if (within_shoulder(goal, &shape, n))
+				anchor = atan2f(glm_vec3_dot(n, across), glm_vec3_dot(n, want));
+		}
+		if (anchor == 0.0f)
+			goto done; /* no swivel is allowed: the solver clamps */
+		float good = 1.0f, bad = 0.0f; /* shares of the anchor's angle */
 		for (int i = 0; i < EB_SWIVEL_BISECTIONS; i++) {
 			float t = 0.5f * (good + bad);
-			turn(from, across, t * angle, n);
+			turn(want, across, t * anchor, n);
 			if (within_shoulder(goal, &shape, n))
 				good = t;
 			else
 				bad = t;
 		}
-		turn(from, across, good * angle, want);
+		turn(want, across, good * anchor, n);
+		glm_vec3_copy(n, want);
 	}
+done:
 	glm_vec3_copy((float *)goal->shoulder, out_pole);
 	glm_vec3_muladds(want, reach_max, out_pole);
 }
