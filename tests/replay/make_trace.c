@@ -97,10 +97,20 @@ bool make_trace_file(char *path_template, int frames, double rate, ebt_trace *ou
 	return ok;
 }
 
-void make_trace_replay_env(const char *path)
+bool make_trace_replayed(char *path_template, int frames, double rate, ebt_trace *out_trace)
 {
-	setenv("EMBODY_REPLAY_TRACE", path, 1);
+	if (!make_trace_file(path_template, frames, rate, out_trace))
+		return false;
+	setenv("EMBODY_REPLAY_TRACE", path_template, 1);
 	setenv("EMBODY_REPLAY_FAST", "1", 1);
 	unsetenv("EMBODY_REPLAY_LOOP");
 	unsetenv("EMBODY_REPLAY_CONTROLLER");
+	return true;
+}
+
+void make_trace_remove(const char *path, ebt_trace *trace)
+{
+	remove(path);
+	if (trace != NULL)
+		ebt_trace_fini(trace);
 }

@@ -14,8 +14,11 @@ bool make_trace(int frames, double rate, ebt_trace *out_trace);
  * NULL. */
 bool make_trace_file(char *path_template, int frames, double rate, ebt_trace *out_trace);
 
-/* Points the replay runtime at the trace in `path`: played once, as fast as
- * the application asks for frames, with the trace's own controller. */
-void make_trace_replay_env(const char *path);
+/* make_trace_file(), and the replay runtime pointed at it: played once, as
+ * fast as the application asks for frames, with the trace's own controller. */
+bool make_trace_replayed(char *path_template, int frames, double rate, ebt_trace *out_trace);
+
+/* Undoes make_trace_file(): the file removed, the frames (if any) freed. */
+void make_trace_remove(const char *path, ebt_trace *trace);
 
 #endif

@@ -120,17 +120,13 @@ static void assert_location(const cJSON *loc, const ebt_tracked_pose *want, int 
 static int setup(void **state)
 {
 	(void)state;
-	if (!make_trace_file(trace_path, FRAMES, RATE, &trace))
-		return -1;
-	make_trace_replay_env(trace_path);
-	return 0;
+	return make_trace_replayed(trace_path, FRAMES, RATE, &trace) ? 0 : -1;
 }
 
 static int teardown(void **state)
 {
 	(void)state;
-	remove(trace_path);
-	ebt_trace_fini(&trace);
+	make_trace_remove(trace_path, &trace);
 	return 0;
 }
 

@@ -51,9 +51,8 @@ static XrNegotiateRuntimeRequest runtime_request(void)
 static int setup(void **state)
 {
 	(void)state;
-	if (!make_trace_file(trace_path, 30, 90.0, NULL))
+	if (!make_trace_replayed(trace_path, 30, 90.0, NULL))
 		return -1;
-	make_trace_replay_env(trace_path);
 	library = dlopen(runtime_path, RTLD_NOW | RTLD_LOCAL);
 	if (library == NULL) {
 		fprintf(stderr, "%s\n", dlerror());
@@ -67,7 +66,7 @@ static int setup(void **state)
 static int teardown(void **state)
 {
 	(void)state;
-	remove(trace_path);
+	make_trace_remove(trace_path, NULL);
 	dlclose(library);
 	return 0;
 }

@@ -56,9 +56,8 @@ static int setup(void **state)
 static int teardown(void **state)
 {
 	(void)state;
-	remove(good);
+	make_trace_remove(good, &trace);
 	remove(bad);
-	ebt_trace_fini(&trace);
 	return 0;
 }
 
