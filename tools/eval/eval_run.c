@@ -50,25 +50,6 @@ const char *ebt_eval_arms_name(ebt_eval_arm_method method, eb_arm_solver_kind ki
 	}
 }
 
-static void input_from_frame(const ebt_frame *f, eb_input *out)
-{
-	memset(out, 0, sizeof(*out));
-	out->head = f->head.pose;
-	out->head_valid = f->head.valid;
-	for (int s = 0; s < EB_SIDE_COUNT; s++) {
-		out->grip[s] = f->hands[s].grip.pose;
-		out->grip_valid[s] = f->hands[s].grip.valid;
-	}
-	const ebt_buttons *l = &f->hands[EB_SIDE_LEFT].buttons, *r = &f->hands[EB_SIDE_RIGHT].buttons;
-	out->buttons[EB_BUTTON_RIGHT_A] = r->primary;
-	out->buttons[EB_BUTTON_RIGHT_B] = r->secondary;
-	out->buttons[EB_BUTTON_LEFT_X] = l->primary;
-	out->buttons[EB_BUTTON_LEFT_Y] = l->secondary;
-	out->buttons[EB_BUTTON_LEFT_MENU] = l->menu;
-	out->buttons[EB_BUTTON_LEFT_TRIGGER] = l->trigger_click;
-	out->buttons[EB_BUTTON_RIGHT_TRIGGER] = r->trigger_click;
-}
-
 typedef struct run_state {
 	const ebt_eval_setup *setup;
 	eb_avatar *avatar;
@@ -163,7 +144,7 @@ static void solver_arms(run_state *r, const eb_input *in, float dt)
 		g.upper_length = r->upper_length;
 		g.lower_length = r->lower_length;
 		glm_vec3_copy(g.shoulder, frame.shoulder);
-		eb_pole_target((eb_side)s, &frame, g.wrist, g.pole, NULL);
+		eb_pole_relaxed(&frame, g.pole);
 		eb_swivel_pole(&g, g.pole);
 		eb_arm_pose arm;
 		eb_arm_solver_step(&r->arm[s], config->arm_solver, &g, &params, dt, &arm);
@@ -311,7 +292,7 @@ bool ebt_eval_run(const ebt_eval_clip *clip, const ebt_eval_setup *setup, ebt_ev
 	for (size_t i = 0; i < trace->frame_count; i++) {
 		const ebt_frame *f = &trace->frames[i];
 		eb_input in;
-		input_from_frame(f, &in);
+		ebt_frame_to_input(f, &in);
 		float dt = i > 0 ? (float)(f->time - trace->frames[i - 1].time) : 0.0f;
 		if (setup->oracle)
 			ebt_eval_oracle_apply(r.avatar, &clip->arms);
