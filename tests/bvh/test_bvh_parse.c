@@ -65,6 +65,19 @@ static char *replace(const char *text, const char *from, const char *to)
 	return out;
 }
 
+/* `small` with `from` replaced by `to` is refused with `message` (and `also`,
+ * unless NULL) in the error. */
+static void expect_edit_refused(const char *from, const char *to, const char *message,
+                                const char *also)
+{
+	char *text = replace(small, from, to);
+	const char *err = parse_error(text);
+	if (strstr(err, message) == NULL || (also != NULL && strstr(err, also) == NULL))
+		fail_msg("'%s' -> '%s': got \"%s\", want \"%s\"%s%s", from, to, err, message,
+		         also != NULL ? " and " : "", also != NULL ? also : "");
+	free(text);
+}
+
 static void test_small_file(void **state)
 {
 	(void)state;
@@ -203,54 +216,32 @@ static void test_truncated_motion(void **state)
 static void test_wrong_value_count(void **state)
 {
 	(void)state;
-	char *text = replace(small, "1 1 0 90 0 0 0 0", "1 1 0 90 0 0 0");
-	const char *err = parse_error(text);
-	assert_non_null(strstr(err, "line 20:"));
-	assert_non_null(strstr(err, "frame 1 has 7 values but the hierarchy declares 8 channels"));
-	free(text);
+	expect_edit_refused("1 1 0 90 0 0 0 0", "1 1 0 90 0 0 0", "line 20:",
+	                    "frame 1 has 7 values but the hierarchy declares 8 channels");
 }
 
 static void test_wrong_channel_count(void **state)
 {
 	(void)state;
-	char *text = replace(small, "CHANNELS 2 Zrotation Xrotation", "CHANNELS 3 Zrotation Xrotation");
-	const char *err = parse_error(text);
-	assert_non_null(strstr(err, "line 10:"));
-	assert_non_null(strstr(err, "'Arm' declares 3 channels but channel 3 is 'End'"));
-	free(text);
-	text = replace(small, "CHANNELS 2 Zrotation", "CHANNELS 7 Zrotation");
-	err = parse_error(text);
-	assert_non_null(strstr(err, "line 9: CHANNELS needs a count from 0 to 6, found '7'"));
-	free(text);
-	text = replace(small, "CHANNELS 2 Zrotation Xrotation", "CHANNELS 2 Zrotation Zrotation");
-	err = parse_error(text);
-	assert_non_null(strstr(err, "lists Zrotation twice"));
-	free(text);
+	expect_edit_refused("CHANNELS 2 Zrotation Xrotation", "CHANNELS 3 Zrotation Xrotation",
+	                    "line 10:", "'Arm' declares 3 channels but channel 3 is 'End'");
+	expect_edit_refused("CHANNELS 2 Zrotation", "CHANNELS 7 Zrotation",
+	                    "line 9: CHANNELS needs a count from 0 to 6, found '7'", NULL);
+	expect_edit_refused("CHANNELS 2 Zrotation Xrotation", "CHANNELS 2 Zrotation Zrotation",
+	                    "lists Zrotation twice", NULL);
 }
 
 static void test_non_numeric(void **state)
 {
 	(void)state;
-	char *text = replace(small, "1 1 0 90 0 0 0 0", "1 1 0 9O 0 0 0 0");
-	const char *err = parse_error(text);
-	assert_non_null(strstr(err, "line 20: frame 1, value 4: '9O' is not a finite number"));
-	free(text);
-	text = replace(small, "0 1 0 0 0 0 90 90", "0 1 0 0 nan 0 90 90");
-	err = parse_error(text);
-	assert_non_null(strstr(err, "line 19: frame 0, value 5: 'nan' is not a finite number"));
-	free(text);
-	text = replace(small, "OFFSET 1 0 0", "OFFSET 1 zero 0");
-	err = parse_error(text);
-	assert_non_null(strstr(err, "line 8: an OFFSET value must be a finite number, found 'zero'"));
-	free(text);
-	text = replace(small, "Frame Time: 0.5", "Frame Time: 0");
-	err = parse_error(text);
-	assert_non_null(strstr(err, "line 18: Frame Time:"));
-	free(text);
-	text = replace(small, "Frames: 2", "Frames: -2");
-	err = parse_error(text);
-	assert_non_null(strstr(err, "line 17: Frames:"));
-	free(text);
+	expect_edit_refused("1 1 0 90 0 0 0 0", "1 1 0 9O 0 0 0 0",
+	                    "line 20: frame 1, value 4: '9O' is not a finite number", NULL);
+	expect_edit_refused("0 1 0 0 0 0 90 90", "0 1 0 0 nan 0 90 90",
+	                    "line 19: frame 0, value 5: 'nan' is not a finite number", NULL);
+	expect_edit_refused("OFFSET 1 0 0", "OFFSET 1 zero 0",
+	                    "line 8: an OFFSET value must be a finite number, found 'zero'", NULL);
+	expect_edit_refused("Frame Time: 0.5", "Frame Time: 0", "line 18: Frame Time:", NULL);
+	expect_edit_refused("Frames: 2", "Frames: -2", "line 17: Frames:", NULL);
 }
 
 static void test_structure_errors(void **state)
@@ -259,18 +250,11 @@ static void test_structure_errors(void **state)
 	assert_non_null(strstr(parse_error(""), "line 1: expected HIERARCHY"));
 	assert_non_null(strstr(parse_error("HIERARCHY\n"), "before any ROOT"));
 	assert_non_null(strstr(parse_error("HIERARCHY\nROOT\n{\n"), "line 2: a joint has no name"));
-	char *text = replace(small, "\t\tEnd Site", "\t\tEnd Sight");
-	assert_non_null(strstr(parse_error(text), "line 10: expected Site after End"));
-	free(text);
-	text = replace(small, "MOTION\n", "");
-	assert_non_null(strstr(parse_error(text), "line 16: expected ROOT or MOTION, found 'Frames:'"));
-	free(text);
-	text = replace(small, "JOINT Arm", "JOINT Hips");
-	assert_non_null(strstr(parse_error(text), "line 6: a second joint named 'Hips'"));
-	free(text);
-	text = replace(small, "\t\t\tOFFSET 0 2 0\n", "\t\t\tOFFSET 0 2 0\n\t\t\tJOINT Finger\n");
-	assert_non_null(strstr(parse_error(text), "line 13: expected } to close 'Arm/End Site'"));
-	free(text);
+	expect_edit_refused("\t\tEnd Site", "\t\tEnd Sight", "line 10: expected Site after End", NULL);
+	expect_edit_refused("MOTION\n", "", "line 16: expected ROOT or MOTION, found 'Frames:'", NULL);
+	expect_edit_refused("JOINT Arm", "JOINT Hips", "line 6: a second joint named 'Hips'", NULL);
+	expect_edit_refused("\t\t\tOFFSET 0 2 0\n", "\t\t\tOFFSET 0 2 0\n\t\t\tJOINT Finger\n",
+	                    "line 13: expected } to close 'Arm/End Site'", NULL);
 }
 
 /* Every cut of a file ends in an error or a whole parse, never a crash. */
