@@ -314,6 +314,9 @@ XrResult XRAPI_CALL ebl_xrAttachSessionActionSets(XrSession session, const XrSes
 		EBL_PASS_UNKNOWN(AttachSessionActionSets, session, info);
 	ebl_instance *instance = record->instance;
 	PFN_xrAttachSessionActionSets next = instance->next.AttachSessionActionSets;
+	if (record->attached_alone && !record->app_attached && info &&
+	    info->type == XR_TYPE_SESSION_ACTION_SETS_ATTACH_INFO && (info->countActionSets == 0 || !info->actionSets))
+		return XR_ERROR_VALIDATION_FAILURE; /* what the runtime says to that before any attach */
 	if (attach_answered_by_layer(record, info)) {
 		EBL_DEBUG("the application attaches the action sets the layer attached for it; XR_SUCCESS");
 		record->app_attached = true;

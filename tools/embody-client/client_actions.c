@@ -195,7 +195,7 @@ static cJSON *state_json(ebc_client *c, int a, int h)
 		break;
 	}
 	if (XR_FAILED(r)) {
-		char name[XR_MAX_RESULT_STRING_SIZE];
+		char name[XR_MAX_RESULT_STRING_SIZE] = ""; /* core validation strlen()s it before the call */
 		if (XR_FAILED(xrResultToString(c->instance, r, name)))
 			snprintf(name, sizeof(name), "%d", (int)r);
 		cJSON_AddStringToObject(o, "error", name);

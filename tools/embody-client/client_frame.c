@@ -95,7 +95,7 @@ static bool emit(ebc_client *c, const XrFrameState *frame)
 	} else {
 		XrResult r;
 		ebc_actions_sync(c, &r);
-		char name[XR_MAX_RESULT_STRING_SIZE];
+		char name[XR_MAX_RESULT_STRING_SIZE] = ""; /* core validation strlen()s it before the call */
 		if (XR_FAILED(xrResultToString(c->instance, r, name)))
 			snprintf(name, sizeof(name), "%d", (int)r);
 		cJSON_AddStringToObject(line, "sync", name);

@@ -9,7 +9,7 @@ bool ebc_check(ebc_client *client, XrResult result, const char *what)
 {
 	if (XR_SUCCEEDED(result))
 		return true;
-	char name[XR_MAX_RESULT_STRING_SIZE];
+	char name[XR_MAX_RESULT_STRING_SIZE] = ""; /* core validation strlen()s it before the call */
 	if (client->instance == XR_NULL_HANDLE ||
 	    XR_FAILED(xrResultToString(client->instance, result, name)))
 		snprintf(name, sizeof(name), "%d", (int)result);
