@@ -191,7 +191,7 @@ solve_arm(eb_avatar *a, eb_side side, const eb_pose *P_stage_wrist, bool tracked
 	glm_vec3_copy(g.shoulder, frame.shoulder);
 	frame.shoulder_half_width = a->proportions.clavicle_length;
 	frame.arm_length = arm_length;
-	eb_pole_relaxed(&frame, g.pole);
+	eb_pole_target(side, &frame, g.wrist, g.pole, NULL);
 	eb_swivel_pole(&g, g.pole);
 
 	const eb_arm_params params = {

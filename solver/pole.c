@@ -61,12 +61,3 @@ eb_pole_target(eb_side side, const eb_pole_frame *frame, const vec3 wrist, vec3 
 	if (out_macro_weight != NULL)
 		*out_macro_weight = w;
 }
-
-void
-eb_pole_relaxed(const eb_pole_frame *frame, vec3 out_pole)
-{
-	const float arm = frame->arm_length > 0.0f ? frame->arm_length : 0.5f;
-	vec3 offset = {0.0f, -0.5f * arm, 0.5f * arm}; /* below, behind (+Z) */
-	glm_quat_rotatev((float *)frame->body, offset, offset);
-	glm_vec3_add((float *)frame->chest, offset, out_pole);
-}

@@ -22,10 +22,5 @@ typedef struct eb_pole_frame {
 void eb_pole_target(eb_side side, const eb_pole_frame *frame, const vec3 wrist, vec3 out_pole,
                     float *out_macro_weight);
 
-/* The relaxed elbow: where an arm at ease lets its elbow sink, below and
- * behind the chest on the midline (half an arm each way; the reference
- * design's single fixed pole). It is the prior for the hand-driven swivel
- * (swivel.h), which needs a tie-breaker, not a guess of the reach. */
-void eb_pole_relaxed(const eb_pole_frame *frame, vec3 out_pole);
 
 #endif

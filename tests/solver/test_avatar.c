@@ -234,11 +234,11 @@ test_elbow_bends_toward_the_pole(void **state)
 			frame.shoulder_half_width = fabsf(s->rest_local[sj].position[0]);
 			frame.arm_length = arm_length(a, (eb_side)side);
 			vec3 pole;
-			/* the relaxed elbow is the prior; the hand's orientation moves
-			 * the elbow from there (swivel.h) */
-			eb_pole_relaxed(&frame, pole);
 			eb_pose P_stage_wrist;
 			eb_pose_compose(&in.grip[side], &c.grip_to_wrist[side], &P_stage_wrist);
+			/* the reach boxes' pole is the prior; the hand's orientation
+			 * moves the elbow from there (swivel.h) */
+			eb_pole_target((eb_side)side, &frame, wrist, pole, NULL);
 			eb_arm_goal g;
 			g.side = (eb_side)side;
 			glm_vec3_copy((float *)shoulder, g.shoulder);

@@ -144,7 +144,7 @@ static void solver_arms(run_state *r, const eb_input *in, float dt)
 		g.upper_length = r->upper_length;
 		g.lower_length = r->lower_length;
 		glm_vec3_copy(g.shoulder, frame.shoulder);
-		eb_pole_relaxed(&frame, g.pole);
+		eb_pole_target((eb_side)s, &frame, g.wrist, g.pole, NULL);
 		eb_swivel_pole(&g, g.pole);
 		eb_arm_pose arm;
 		eb_arm_solver_step(&r->arm[s], config->arm_solver, &g, &params, dt, &arm);
