@@ -1,6 +1,7 @@
 /* The layer's per-frame path allocates nothing: over hundreds of frames of an
  * application that syncs, waits, ends frames and reads the avatar (with shared
- * memory publishing), no malloc, calloc or realloc is called from the layer's
+ * memory publishing), and of one that only syncs and reads (no frame loop:
+ * shared memory published after every sync), no malloc, calloc or realloc is called from the layer's
  * library. malloc is interposed in this program; a call counts for the layer
  * when its return address lies in libXrApiLayer_embody.so. argv: runtime
  * manifest, layer manifest folder, trace. Built without sanitizers only (ASan
@@ -12,6 +13,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "stack_app.h"
 
@@ -66,6 +68,23 @@ static bool find_layer(void)
 	return found;
 }
 
+/* One iteration of an application without a frame loop: sync, then the avatar at `time`. */
+static void unlooped_frame(stack_app *app, XrTime time, int *active)
+{
+	stack_app_poll(app);
+	XrActiveActionSet set = {app->set, XR_NULL_PATH};
+	XrActionsSyncInfo sync = {.type = XR_TYPE_ACTIONS_SYNC_INFO, .countActiveActionSets = 1, .activeActionSets = &set};
+	xrSyncActions(app->session, &sync);
+	XrAvatarJointLocationEMBODYX joints[XR_AVATAR_JOINT_COUNT_EMBODYX];
+	XrAvatarJointsLocateInfoEMBODYX info = {.type = XR_TYPE_AVATAR_JOINTS_LOCATE_INFO_EMBODYX,
+	                                        .baseSpace = app->stage, .time = time};
+	XrAvatarJointLocationsEMBODYX locations = {.type = XR_TYPE_AVATAR_JOINT_LOCATIONS_EMBODYX,
+	                                           .jointCount = XR_AVATAR_JOINT_COUNT_EMBODYX,
+	                                           .jointLocations = joints};
+	if (XR_SUCCEEDED(app->locate_joints(app->tracker, &info, &locations)) && active)
+		*active += locations.isActive;
+}
+
 int main(int argc, char **argv)
 {
 	if (argc != 4) {
@@ -116,13 +135,28 @@ int main(int argc, char **argv)
 	atomic_store(&layer_calls, 0);
 	XrResult reopened = stack_app_open(&again, true, "/interaction_profiles/oculus/touch_controller");
 	int at_create = atomic_load(&layer_calls);
+	/* Without a frame loop (never a wait or an end): every sync publishes to
+	 * shared memory at the newest time the application located the avatar at. */
+	int unlooped = 0, unlooped_active = 0;
+	if (XR_SUCCEEDED(reopened)) {
+		struct timespec now;
+		clock_gettime(CLOCK_MONOTONIC, &now); /* the replay runtime's XrTime */
+		XrTime time = (XrTime)now.tv_sec * 1000000000 + now.tv_nsec;
+		for (int i = 0; i < 5; i++)
+			unlooped_frame(&again, time += 11111111, NULL);
+		atomic_store(&layer_calls, 0);
+		for (int i = 0; i < frames; i++)
+			unlooped_frame(&again, time += 11111111, &unlooped_active);
+		unlooped = atomic_load(&layer_calls);
+	}
 	stack_app_close(&again);
 	char command[64];
 	snprintf(command, sizeof(command), "rm -rf '%s'", state_dir);
 	if (system(command) != 0)
 		return 1;
-	printf("frames=%d active=%d layer_allocations_in_frames=%d layer_allocations_at_create=%d\n", frames, active,
-	       per_frame, at_create);
+	printf("frames=%d active=%d layer_allocations_in_frames=%d layer_allocations_at_create=%d "
+	       "unlooped_active=%d layer_allocations_unlooped=%d\n",
+	       frames, active, per_frame, at_create, unlooped_active, unlooped);
 	if (XR_FAILED(reopened) || at_create == 0) {
 		fprintf(stderr, "the control failed: no allocation seen from the layer while creating a session\n");
 		return 1;
@@ -131,5 +165,10 @@ int main(int argc, char **argv)
 		fprintf(stderr, "the avatar was active in only %d of %d frames\n", active, frames);
 		return 1;
 	}
-	return per_frame == 0 ? 0 : 1;
+	if (unlooped_active < frames / 2) {
+		fprintf(stderr, "without a frame loop the avatar was active in only %d of %d frames\n", unlooped_active,
+		        frames);
+		return 1;
+	}
+	return per_frame == 0 && unlooped == 0 ? 0 : 1;
 }
