@@ -307,11 +307,21 @@ static bool attach_answered_by_layer(ebl_session *session, const XrSessionAction
 	return true;
 }
 
+static XrResult attach_locked(ebl_session *record, XrSession session, const XrSessionActionSetsAttachInfo *info);
+
 XrResult XRAPI_CALL ebl_xrAttachSessionActionSets(XrSession session, const XrSessionActionSetsAttachInfo *info)
 {
 	ebl_session *record = ebl_session_find(session);
 	if (!record)
 		EBL_PASS_UNKNOWN(AttachSessionActionSets, session, info);
+	pthread_mutex_lock(&record->attach_lock);
+	XrResult result = attach_locked(record, session, info);
+	pthread_mutex_unlock(&record->attach_lock);
+	return result;
+}
+
+static XrResult attach_locked(ebl_session *record, XrSession session, const XrSessionActionSetsAttachInfo *info)
+{
 	ebl_instance *instance = record->instance;
 	PFN_xrAttachSessionActionSets next = instance->next.AttachSessionActionSets;
 	if (record->attached_alone && !record->app_attached && info &&
@@ -475,8 +485,12 @@ void ebl_actions_frame(ebl_session *session)
 	ebl_instance *instance = session->instance;
 	if (!instance->actions_ok || session->lost)
 		return;
-	if (!session->own_attached && !session->app_attached && focused_long_enough(session))
-		attach_alone(session);
+	if (!session->own_attached && !session->app_attached && focused_long_enough(session) &&
+	    pthread_mutex_trylock(&session->attach_lock) == 0) {
+		if (!session->own_attached && !session->app_attached)
+			attach_alone(session);
+		pthread_mutex_unlock(&session->attach_lock);
+	}
 	if (session->own_attached && !session->app_synced) {
 		XrActiveActionSet set = {instance->action_set, XR_NULL_PATH};
 		XrActionsSyncInfo info = {.type = XR_TYPE_ACTIONS_SYNC_INFO, .countActiveActionSets = 1,

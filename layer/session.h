@@ -45,6 +45,7 @@ typedef struct ebl_session {
 	/* Attaching alone: FOCUSED time seen through xrWaitFrame, and the
 	 * application's sets attached with ours (its later attach of exactly
 	 * these is answered by the layer). */
+	pthread_mutex_t attach_lock; /* the application's attach and ours alone never overlap */
 	XrTime focused_from;
 	XrTime focused_time;
 	uint32_t sets_for_app_count;
