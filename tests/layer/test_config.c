@@ -138,6 +138,28 @@ static void bad_values_are_rejected_and_defaults_kept(void **state)
 	assert_int_equal(config.binding_count, 0);
 }
 
+static void attach_alone_wait_is_seconds_or_false(void **state)
+{
+	(void)state;
+	ebl_config config;
+	assert_true(parse("{}", &config));
+	assert_float_equal(config.attach_alone_seconds, 10.0f, 0.0);
+	assert_true(parse("{\"attach_alone_after_seconds\": 30}", &config));
+	assert_float_equal(config.attach_alone_seconds, 30.0f, 0.0);
+	assert_true(parse("{\"attach_alone_after_seconds\": false}", &config));
+	assert_float_equal(config.attach_alone_seconds, 0.0f, 0.0);
+	assert_string_equal(new_log(), "");
+	const char *bad[] = {"0", "0.5", "true", "\"never\"", "1e9", "-3"};
+	for (size_t i = 0; i < sizeof(bad) / sizeof(bad[0]); i++) {
+		char json[128];
+		snprintf(json, sizeof(json), "{\"attach_alone_after_seconds\": %s}", bad[i]);
+		assert_true(parse(json, &config));
+		assert_float_equal(config.attach_alone_seconds, 10.0f, 0.0);
+		if (!strstr(new_log(), "attach_alone_after_seconds must be seconds in [1, 3600] or false; default (10) kept"))
+			fail_msg("no log line for %s", json);
+	}
+}
+
 static void not_json_gives_defaults(void **state)
 {
 	(void)state;
@@ -228,6 +250,7 @@ int main(void)
 		cmocka_unit_test(every_key_applies),
 		cmocka_unit_test(unknown_keys_are_named_and_the_rest_applies),
 		cmocka_unit_test(bad_values_are_rejected_and_defaults_kept),
+		cmocka_unit_test(attach_alone_wait_is_seconds_or_false),
 		cmocka_unit_test(not_json_gives_defaults),
 		cmocka_unit_test(later_binding_for_a_profile_replaces_earlier),
 		cmocka_unit_test(load_finds_the_file_by_environment),
