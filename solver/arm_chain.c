@@ -9,21 +9,6 @@
 
 #define EB_ARM_EPSILON 1e-6f
 
-float eb_arm_side_sign(eb_side side)
-{
-	return side == EB_SIDE_LEFT ? -1.0f : 1.0f;
-}
-
-void eb_arm_rest_axis(eb_side side, vec3 out_axis)
-{
-	glm_vec3_copy((vec3){eb_arm_side_sign(side), 0.0f, 0.0f}, out_axis);
-}
-
-void eb_arm_hinge_axis(eb_side side, vec3 out_axis)
-{
-	glm_vec3_copy((vec3){0.0f, eb_arm_side_sign(side), 0.0f}, out_axis);
-}
-
 void eb_arm_chain_lower(eb_side side, const eb_arm_chain *chain, versor out_lower)
 {
 	vec3 hinge;

@@ -15,9 +15,25 @@
 
 #include "arm_solver.h"
 
-float eb_arm_side_sign(eb_side side); /* -1 left, +1 right */
-void eb_arm_rest_axis(eb_side side, vec3 out_axis);
-void eb_arm_hinge_axis(eb_side side, vec3 out_axis);
+/* Inline: every solver step asks for these a few dozen times. */
+static inline float eb_arm_side_sign(eb_side side) /* -1 left, +1 right */
+{
+	return side == EB_SIDE_LEFT ? -1.0f : 1.0f;
+}
+
+static inline void eb_arm_rest_axis(eb_side side, vec3 out_axis)
+{
+	out_axis[0] = eb_arm_side_sign(side);
+	out_axis[1] = 0.0f;
+	out_axis[2] = 0.0f;
+}
+
+static inline void eb_arm_hinge_axis(eb_side side, vec3 out_axis)
+{
+	out_axis[0] = 0.0f;
+	out_axis[1] = eb_arm_side_sign(side);
+	out_axis[2] = 0.0f;
+}
 
 /* Elbow and wrist positions of a stage-space chain. */
 void eb_arm_chain_positions(const eb_arm_goal *goal, const eb_arm_chain *chain,
