@@ -29,9 +29,10 @@ static bool finite3(const float *v)
 	return isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]);
 }
 
+/* (a NaN or an infinity fails the comparisons) */
 static bool position_ok(const float *v)
 {
-	return finite3(v) && fabsf(v[0]) <= EB_ARM_MAX_COORDINATE && fabsf(v[1]) <= EB_ARM_MAX_COORDINATE &&
+	return fabsf(v[0]) <= EB_ARM_MAX_COORDINATE && fabsf(v[1]) <= EB_ARM_MAX_COORDINATE &&
 	       fabsf(v[2]) <= EB_ARM_MAX_COORDINATE;
 }
 

@@ -121,6 +121,21 @@ static bool clamp_twist(const eb_joint_limits *limits, float sign, vec3 axis, ve
 	return true;
 }
 
+/* Whether `relative` is inside the shoulder's range by more than rounding,
+ * without building the swing: its real part is the twist's norm before
+ * normalisation (see eb_swing_twist). In doubt, false: the full check decides. */
+static bool clearly_within(const eb_joint_limits *limits, float sign, versor relative, vec3 axis)
+{
+	float along = relative[0] * axis[0] + relative[1] * axis[1] + relative[2] * axis[2];
+	versor twist = {axis[0] * along, axis[1] * along, axis[2] * along, relative[3]};
+	float norm = glm_quat_norm(twist);
+
+	if (!(norm > limits->cos_half_shoulder_swing + 1e-4f))
+		return false;
+	glm_vec4_scale(twist, 1.0f / norm, twist);
+	return !clamp_twist(limits, sign, axis, twist);
+}
+
 void eb_limit_shoulder_measure(const eb_joint_limits *limits, eb_side side, versor torso,
                                versor upper, float *out_swing, float *out_twist)
 {
@@ -148,6 +163,8 @@ bool eb_limit_shoulder(const eb_joint_limits *limits, eb_side side, versor torso
 		bool clamped;
 
 		shoulder_relative(limits, side, torso, upper, neutral, relative);
+		if (pass == 0 && clearly_within(limits, sign, relative, axis))
+			break;
 		eb_swing_twist(relative, axis, swing, twist);
 		clamped = clamp_swing(swing, limits->sin_half_shoulder_swing, limits->cos_half_shoulder_swing);
 		clamped |= clamp_twist(limits, sign, axis, twist);
