@@ -78,13 +78,20 @@ static bool perpendicular_part(vec3 v, vec3 u, float min_length, vec3 out)
 	return true;
 }
 
-void eb_arm_pole_direction(const eb_arm_goal *goal, vec3 u, vec3 hinge_hint, vec3 out_n)
+bool eb_arm_pole_side(const eb_arm_goal *goal, vec3 u, vec3 out_n)
 {
-	vec3 to_pole, h, candidate;
-	versor torso;
+	vec3 to_pole;
 
 	glm_vec3_sub((float *)goal->pole, (float *)goal->shoulder, to_pole);
-	if (perpendicular_part(to_pole, u, 1e-4f, out_n))
+	return perpendicular_part(to_pole, u, 1e-4f, out_n);
+}
+
+void eb_arm_pole_direction(const eb_arm_goal *goal, vec3 u, vec3 hinge_hint, vec3 out_n)
+{
+	vec3 h, candidate;
+	versor torso;
+
+	if (eb_arm_pole_side(goal, u, out_n))
 		return;
 	/* n = u x h for a hinge h perpendicular to u */
 	if (perpendicular_part(hinge_hint, u, 1e-3f, h)) {

@@ -55,6 +55,9 @@ void eb_arm_chain_from_axes(eb_side side, vec3 bone, vec3 hinge, float elbow,
  * `hinge_hint`, else by the torso. */
 void eb_arm_pole_direction(const eb_arm_goal *goal, vec3 u, vec3 hinge_hint, vec3 out_n);
 
+/* Its first choice alone: false when the pole is on the line through u. */
+bool eb_arm_pole_side(const eb_arm_goal *goal, vec3 u, vec3 out_n);
+
 /* Rotates the chain about the shoulder-to-wrist line (the wrist stays put) so
  * the elbow lies on the pole's side in the plane of shoulder, wrist and pole. */
 void eb_arm_chain_swivel_to_pole(const eb_arm_goal *goal, eb_arm_chain *chain);

@@ -96,7 +96,7 @@ static int run_kind(eb_arm_solver_state *state, eb_arm_solver_kind kind, const e
 		warm_local = &state->warm[kind];
 	else if (state->has_output)
 		warm_local = &state->output;
-	if (warm_local)
+	if (warm_local && kind != EB_ARM_SOLVER_TWO_BONE)
 		eb_arm_chain_to_stage(goal, warm_local, &warm);
 
 	switch (kind) {
@@ -113,7 +113,7 @@ static int run_kind(eb_arm_solver_state *state, eb_arm_solver_kind kind, const e
 		break;
 	case EB_ARM_SOLVER_TWO_BONE:
 	default:
-		iterations = eb_two_bone_solve(goal, warm_local ? &warm : NULL, out_chain);
+		iterations = eb_two_bone_solve(goal, warm_local, out_chain);
 		break;
 	}
 	eb_arm_chain_to_local(goal, out_chain, &state->warm[kind]);

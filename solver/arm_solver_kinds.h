@@ -8,7 +8,9 @@
 
 #include "arm_chain.h"
 
-int eb_two_bone_solve(const eb_arm_goal *goal, const eb_arm_chain *warm, eb_arm_chain *out_chain);
+/* Here `warm_local` is torso-relative (as the dispatcher keeps it): the
+ * analytic solve needs it only when the pole is on the reach line. */
+int eb_two_bone_solve(const eb_arm_goal *goal, const eb_arm_chain *warm_local, eb_arm_chain *out_chain);
 
 /* Iterates from `warm` (its previous undamped solution) to out_solution;
  * with params->ccd_damping_seconds > 0, out_shown follows it from `shown`

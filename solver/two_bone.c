@@ -7,7 +7,14 @@
 #include "arm_solver_kinds.h"
 #include "joint_limits.h"
 
-int eb_two_bone_solve(const eb_arm_goal *goal, const eb_arm_chain *warm, eb_arm_chain *out_chain)
+/* The previous pose in stage space (else the rest arm). */
+static void start_chain(const eb_arm_goal *goal, const eb_arm_chain *warm_local, eb_arm_chain *out_start)
+{
+	eb_arm_chain_to_stage(goal, warm_local ? warm_local : &(eb_arm_chain){GLM_QUAT_IDENTITY_INIT, 0.0f},
+	                      out_start);
+}
+
+int eb_two_bone_solve(const eb_arm_goal *goal, const eb_arm_chain *warm_local, eb_arm_chain *out_chain)
 {
 	const eb_joint_limits *limits = eb_joint_limits_default();
 	float l1 = goal->upper_length, l2 = goal->lower_length;
@@ -17,12 +24,6 @@ int eb_two_bone_solve(const eb_arm_goal *goal, const eb_arm_chain *warm, eb_arm_
 	eb_arm_chain start;
 	vec3 u, n, hint, bone, hinge;
 
-	if (warm)
-		start = *warm;
-	else
-		eb_arm_chain_to_stage(goal, &(eb_arm_chain){GLM_QUAT_IDENTITY_INIT, 0.0f}, &start);
-	eb_arm_chain_hinge(goal->side, &start, hint);
-
 	glm_vec3_sub((float *)goal->wrist, (float *)goal->shoulder, u);
 	dist = glm_vec3_norm(u);
 	if (dist > 1e-6f) {
@@ -30,6 +31,7 @@ int eb_two_bone_solve(const eb_arm_goal *goal, const eb_arm_chain *warm, eb_arm_
 	} else {
 		/* goal on the shoulder: keep the previous reach direction */
 		vec3 elbow_pos, wrist_pos;
+		start_chain(goal, warm_local, &start);
 		eb_arm_chain_positions(goal, &start, elbow_pos, wrist_pos);
 		glm_vec3_sub(wrist_pos, (float *)goal->shoulder, u);
 		glm_vec3_normalize(u);
@@ -52,7 +54,11 @@ int eb_two_bone_solve(const eb_arm_goal *goal, const eb_arm_chain *warm, eb_arm_
 		cos_shoulder = 1.0f;
 	}
 
-	eb_arm_pole_direction(goal, u, hint, n);
+	if (!eb_arm_pole_side(goal, u, n)) {
+		start_chain(goal, warm_local, &start);
+		eb_arm_chain_hinge(goal->side, &start, hint);
+		eb_arm_pole_direction(goal, u, hint, n);
+	}
 	glm_vec3_scale(u, cos_shoulder, bone);
 	glm_vec3_muladds(n, sin_shoulder, bone);
 	glm_vec3_normalize(bone);
