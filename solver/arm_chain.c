@@ -45,22 +45,33 @@ void eb_arm_chain_positions(const eb_arm_goal *goal, const eb_arm_chain *chain,
 	glm_vec3_add(out_elbow, dir, out_wrist);
 }
 
-void eb_arm_chain_from_axes(eb_side side, vec3 bone, vec3 hinge, float elbow,
-                            eb_arm_chain *out_chain)
+void eb_arm_axes_from(eb_side side, vec3 bone, vec3 hinge, mat3 out_axes)
 {
 	float sign = eb_arm_side_sign(side);
 	vec3 h, third;
-	mat3 m;
 
-	/* columns: the images of +X, +Y, +Z; a = sign*X and h_rest = sign*Y */
+	/* a = sign*X and h_rest = sign*Y */
 	glm_vec3_copy(hinge, h);
 	glm_vec3_muladds(bone, -glm_vec3_dot(h, bone), h);
 	glm_vec3_normalize(h);
 	glm_vec3_cross(bone, h, third);
-	glm_vec3_scale(bone, sign, m[0]);
-	glm_vec3_scale(h, sign, m[1]);
-	glm_vec3_copy(third, m[2]);
-	glm_mat3_quat(m, out_chain->upper);
+	glm_vec3_scale(bone, sign, out_axes[0]);
+	glm_vec3_scale(h, sign, out_axes[1]);
+	glm_vec3_copy(third, out_axes[2]);
+}
+
+void eb_arm_chain_from_axes(eb_side side, vec3 bone, vec3 hinge, float elbow,
+                            eb_arm_chain *out_chain)
+{
+	mat3 m;
+
+	eb_arm_axes_from(side, bone, hinge, m);
+	eb_arm_chain_from_axes_mat3(m, elbow, out_chain);
+}
+
+void eb_arm_chain_from_axes_mat3(mat3 axes, float elbow, eb_arm_chain *out_chain)
+{
+	glm_mat3_quat(axes, out_chain->upper);
 	glm_quat_normalize(out_chain->upper);
 	out_chain->elbow = elbow;
 }

@@ -50,6 +50,12 @@ void eb_arm_chain_hinge(eb_side side, const eb_arm_chain *chain, vec3 out_hinge)
 void eb_arm_chain_from_axes(eb_side side, vec3 bone, vec3 hinge, float elbow,
                             eb_arm_chain *out_chain);
 
+/* The upper arm's stage axes of that chain (columns: images of +X, +Y, +Z). */
+void eb_arm_axes_from(eb_side side, vec3 bone, vec3 hinge, mat3 out_axes);
+
+/* The chain with those upper-arm axes. */
+void eb_arm_chain_from_axes_mat3(mat3 axes, float elbow, eb_arm_chain *out_chain);
+
 /* Unit direction perpendicular to `u` (unit) toward which the elbow should
  * move: toward the goal's pole, else (pole on the line) the one implied by
  * `hinge_hint`, else by the torso. */

@@ -136,6 +136,49 @@ static bool clearly_within(const eb_joint_limits *limits, float sign, versor rel
 	return !clamp_twist(limits, sign, axis, twist);
 }
 
+void eb_limit_shoulder_frame(const eb_joint_limits *limits, eb_side side, versor torso, mat3 out_frame)
+{
+	/* the neutral arm: a turn by angle t about +Y (t = side * cone forward) */
+	float sh = eb_arm_side_sign(side) * limits->sin_half_cone_forward, ch = limits->cos_half_cone_forward;
+	float c = ch * ch - sh * sh, s = 2.0f * sh * ch;
+	mat3 t;
+
+	glm_quat_mat3(torso, t);
+	glm_vec3_scale(t[0], c, out_frame[0]);
+	glm_vec3_muladds(t[2], -s, out_frame[0]);
+	glm_vec3_copy(t[1], out_frame[1]);
+	glm_vec3_scale(t[0], s, out_frame[2]);
+	glm_vec3_muladds(t[2], c, out_frame[2]);
+}
+
+/* Far enough inside that float rounding of either computation cannot matter. */
+#define EB_SHOULDER_CLEAR_MARGIN 1e-3f
+
+bool eb_limit_shoulder_clearly_within(const eb_joint_limits *limits, mat3 frame, mat3 upper_axes)
+{
+	/* r_ij: the relative rotation frame^T * upper. With a = +-X the rest
+	 * axis, the swing's half-angle cosine squared is (1 + r_00) / 2 and the
+	 * twist about +X has cosine and sine (r_11 + r_22, r_21 - r_12) / k,
+	 * k = 1 + r_00 (for the anatomical sense the side's signs cancel). */
+	float r00 = glm_vec3_dot(frame[0], upper_axes[0]);
+	float k = 1.0f + r00;
+	float cos_half_swing = limits->cos_half_shoulder_swing + EB_SHOULDER_CLEAR_MARGIN;
+
+	if (!(0.5f * k > cos_half_swing * cos_half_swing))
+		return false;
+	float c = glm_vec3_dot(frame[1], upper_axes[1]) + glm_vec3_dot(frame[2], upper_axes[2]);
+	float s = glm_vec3_dot(frame[2], upper_axes[1]) - glm_vec3_dot(frame[1], upper_axes[2]);
+	/* the excluded twists lie on the short arc from max to min (+360):
+	 * inside the range means clearly before max or clearly after min */
+	float sh = limits->sin_half_twist_max, ch = limits->cos_half_twist_max;
+	float cos_max = 1.0f - 2.0f * sh * sh, sin_max = 2.0f * sh * ch;
+	sh = limits->sin_half_twist_min;
+	ch = limits->cos_half_twist_min;
+	float cos_min = 1.0f - 2.0f * sh * sh, sin_min = 2.0f * sh * ch;
+	float margin = EB_SHOULDER_CLEAR_MARGIN * k;
+	return cos_max * s - sin_max * c < -margin || c * sin_min - s * cos_min < -margin;
+}
+
 void eb_limit_shoulder_measure(const eb_joint_limits *limits, eb_side side, versor torso,
                                versor upper, float *out_swing, float *out_twist)
 {

@@ -52,6 +52,16 @@ void eb_limit_shoulder_measure(const eb_joint_limits *limits, eb_side side, vers
  * Returns true when it had to change it. */
 bool eb_limit_shoulder(const eb_joint_limits *limits, eb_side side, versor torso, versor upper);
 
+/* The frame the shoulder's range is measured in, as stage axes (columns):
+ * the torso turned to the neutral arm. */
+void eb_limit_shoulder_frame(const eb_joint_limits *limits, eb_side side, versor torso, mat3 out_frame);
+
+/* Whether an upper arm whose stage axes (columns: the images of +X, +Y, +Z)
+ * are `upper_axes` is inside the shoulder's range by a margin well above
+ * rounding, from dot products alone. False in doubt: then only
+ * eb_limit_shoulder decides. */
+bool eb_limit_shoulder_clearly_within(const eb_joint_limits *limits, mat3 frame, mat3 upper_axes);
+
 /* Angle between the forearm axis and the hand's. */
 float eb_limit_wrist_measure(eb_side side, versor lower, versor hand);
 

@@ -27,6 +27,7 @@ static void perpendicular(const vec3 v, const vec3 u, vec3 out_v)
 typedef struct arm_shape {
 	vec3 u;
 	float cos_shoulder, sin_shoulder;
+	mat3 frame; /* eb_limit_shoulder_frame's */
 } arm_shape;
 
 /* Whether the elbow offset toward n (unit, perpendicular to u) is within the
@@ -39,6 +40,10 @@ static bool within_shoulder(const eb_arm_goal *goal, const arm_shape *shape, con
 	glm_vec3_muladds((float *)n, shape->sin_shoulder, bone);
 	glm_vec3_normalize(bone);
 	glm_vec3_cross((float *)n, (float *)shape->u, hinge);
+	mat3 axes;
+	eb_arm_axes_from(goal->side, bone, hinge, axes);
+	if (eb_limit_shoulder_clearly_within(eb_joint_limits_default(), (vec3 *)shape->frame, axes))
+		return true;
 	eb_arm_chain_from_axes(goal->side, bone, hinge, 0.0f, &chain);
 	return !eb_limit_shoulder(eb_joint_limits_default(), goal->side, (float *)goal->torso, chain.upper);
 }
@@ -98,6 +103,7 @@ void eb_swivel_pole(const eb_arm_goal *goal, vec3 out_pole)
 	arm_shape shape = {.u = {u[0], u[1], u[2]}};
 	shape.cos_shoulder = cos_shoulder;
 	shape.sin_shoulder = radius / l1;
+	eb_limit_shoulder_frame(limits, goal->side, (float *)goal->torso, shape.frame);
 	if (!within_shoulder(goal, &shape, want)) {
 		/* the allowed swivel nearest the wanted one: the nearest allowed
 		 * of EB_SWIVEL_PROBES around the circle (else the prior's), then

@@ -63,7 +63,11 @@ int eb_two_bone_solve(const eb_arm_goal *goal, const eb_arm_chain *warm_local, e
 	glm_vec3_muladds(n, sin_shoulder, bone);
 	glm_vec3_normalize(bone);
 	glm_vec3_cross(n, u, hinge);
-	eb_arm_chain_from_axes(goal->side, bone, hinge, elbow, out_chain);
-	eb_limit_shoulder(limits, goal->side, (float *)goal->torso, out_chain->upper);
+	mat3 axes, frame;
+	eb_arm_axes_from(goal->side, bone, hinge, axes);
+	eb_arm_chain_from_axes_mat3(axes, elbow, out_chain);
+	eb_limit_shoulder_frame(limits, goal->side, (float *)goal->torso, frame);
+	if (!eb_limit_shoulder_clearly_within(limits, frame, axes))
+		eb_limit_shoulder(limits, goal->side, (float *)goal->torso, out_chain->upper);
 	return 1;
 }
