@@ -225,20 +225,72 @@ static void window_means_of(const eb_forward_history_state *state, window_means 
 	out->hands_cover = finish_mean(hands_sum, hands_covered, window, out->hands);
 }
 
-static float stability(const vec3 newest, const vec3 mean, float coverage, float lo, float hi)
+/* The cosine glm_vec3_angle takes the arc cosine of, and that angle. */
+static float angle_cosine(const vec3 a, const vec3 b)
+{
+	float norm = 1.0f / (glm_vec3_norm((float *)a) * glm_vec3_norm((float *)b));
+	return glm_vec3_dot((float *)a, (float *)b) * norm;
+}
+
+static float angle_of(float cosine)
+{
+	if (cosine > 1.0f)
+		return 0.0f;
+	if (cosine < -1.0f)
+		return GLM_PIf;
+	return acosf(cosine);
+}
+
+/* A cosine this far beyond an edge's puts the angle beyond the edge by far
+ * more than acosf's rounding: the smoothstep is then exactly 0 or 1. */
+#define EB_HISTORY_EDGE_MARGIN 1e-5f
+/* Inlined into callers with constant edges, whose cosines then fold. */
+#define EB_EDGES_FOLD static inline __attribute__((always_inline))
+
+/* glm_smoothstep(lo, hi, angle), the arc cosine taken only between the edges. */
+EB_EDGES_FOLD float angle_step(float lo, float hi, float cosine)
+{
+	if (cosine > cosf(lo) + EB_HISTORY_EDGE_MARGIN)
+		return 0.0f;
+	if (cosine < cosf(hi) - EB_HISTORY_EDGE_MARGIN)
+		return 1.0f;
+	return glm_smoothstep(lo, hi, angle_of(cosine));
+}
+
+EB_EDGES_FOLD float stability(const vec3 newest, const vec3 mean, float coverage, float lo, float hi)
 {
 	if (coverage <= 0.0f)
 		return 0.0f;
-	float deviation = glm_vec3_angle((float *)newest, (float *)mean);
 	return glm_smoothstep(EB_HISTORY_COVERAGE_LO, EB_HISTORY_COVERAGE_HI, coverage) *
-	       (1.0f - glm_smoothstep(lo, hi, deviation));
+	       (1.0f - angle_step(lo, hi, angle_cosine(newest, mean)));
 }
 
-/* Angle between a direction and a line (no sense), in [0, pi/2]. */
-static float line_angle(const vec3 dir, const vec3 line)
+/* Angle between a direction and a line (no sense), in [0, pi/2], from the
+ * cosine of the angle to the line's direction. */
+static float line_angle_of(float cosine)
 {
-	float a = glm_vec3_angle((float *)dir, (float *)line);
+	float a = angle_of(cosine);
 	return glm_min(a, GLM_PIf - a);
+}
+
+/* glm_smoothstep(lo, hi, the angle to a line) and (lo, hi, pi/2 - it), the
+ * arc cosine taken only between the edges. */
+EB_EDGES_FOLD float line_angle_step(float lo, float hi, float cosine)
+{
+	if (fabsf(cosine) > cosf(lo) + EB_HISTORY_EDGE_MARGIN)
+		return 0.0f;
+	if (fabsf(cosine) < cosf(hi) - EB_HISTORY_EDGE_MARGIN)
+		return 1.0f;
+	return glm_smoothstep(lo, hi, line_angle_of(cosine));
+}
+
+EB_EDGES_FOLD float off_line_step(float lo, float hi, float cosine)
+{
+	if (fabsf(cosine) < sinf(lo) - EB_HISTORY_EDGE_MARGIN)
+		return 0.0f;
+	if (fabsf(cosine) > sinf(hi) + EB_HISTORY_EDGE_MARGIN)
+		return 1.0f;
+	return glm_smoothstep(lo, hi, GLM_PI_2f - line_angle_of(cosine));
 }
 
 float eb_forward_history_step(eb_forward_history_state *state, const eb_forward_frame *frame, float dt)
@@ -281,8 +333,8 @@ float eb_forward_history_step(eb_forward_history_state *state, const eb_forward_
 	if (hands_coverage > 0.0f) {
 		float hands_stable = stability(newest->hands_dir, mean_hands, hands_coverage,
 		                               EB_HISTORY_HANDS_STABLE_LO, EB_HISTORY_HANDS_STABLE_HI);
-		float agree = 1.0f - glm_smoothstep(EB_HISTORY_AGREE_LO, EB_HISTORY_AGREE_HI,
-		                                    glm_vec3_angle(mean_head, mean_hands));
+		float agree = 1.0f - angle_step(EB_HISTORY_AGREE_LO, EB_HISTORY_AGREE_HI,
+		                                angle_cosine(mean_head, mean_hands));
 
 		float side_known = glm_smoothstep(EB_HISTORY_SIDE_KNOWN_LO, EB_HISTORY_SIDE_KNOWN_HI,
 		                                  glm_vec3_dot(mean_head, mean_hands));
@@ -291,16 +343,15 @@ float eb_forward_history_step(eb_forward_history_state *state, const eb_forward_
 		agreed_yaw = head_yaw + 0.5f * eb_forward_wrap(hands_yaw - head_yaw);
 		blend_target = blended + agree * eb_forward_wrap(agreed_yaw - blended);
 
-		float a_cross = line_angle(frame->head_dir, frame->hand_line);
-		float cross_ok = 1.0f - glm_smoothstep(EB_HISTORY_CROSS_LO, EB_HISTORY_CROSS_HI,
-		                                       GLM_PI_2f - a_cross);
+		float cross_ok = 1.0f - off_line_step(EB_HISTORY_CROSS_LO, EB_HISTORY_CROSS_HI,
+		                                      angle_cosine(frame->head_dir, frame->hand_line));
 		vec3 to_left;
 		glm_vec3_sub((float *)frame->hand[EB_SIDE_LEFT], (float *)frame->head_position, to_left);
 		to_left[1] = 0.0f;
 		float linear_ok = 0.0f;
 		if (glm_vec3_norm(to_left) > 0.01f)
-			linear_ok = 1.0f - glm_smoothstep(EB_HISTORY_LINEAR_LO, EB_HISTORY_LINEAR_HI,
-			                                  line_angle(to_left, frame->hand_line));
+			linear_ok = 1.0f - line_angle_step(EB_HISTORY_LINEAR_LO, EB_HISTORY_LINEAR_HI,
+			                                   angle_cosine(to_left, frame->hand_line));
 		float checks = glm_max(cross_ok, linear_ok) * agree;
 
 		rate_blend = head_stable * (1.0f - hands_stable);
