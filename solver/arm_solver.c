@@ -129,6 +129,7 @@ void eb_arm_solver_step(eb_arm_solver_state *state, eb_arm_solver_kind kind,
 	eb_arm_params p = sanitize_params(params ? params : &defaults);
 	eb_arm_chain chain, from;
 	bool ran[EB_ARM_SOLVER_COUNT] = {false};
+	bool mixed = false;
 
 	if (!state || !goal || !out_pose)
 		return;
@@ -182,6 +183,7 @@ void eb_arm_solver_step(eb_arm_solver_state *state, eb_arm_solver_kind kind,
 				ran[state->blend_from] = true;
 			}
 			eb_arm_chain_mix(&from, &chain, w, &chain);
+			mixed = true;
 			eb_limit_shoulder(eb_joint_limits_default(), g.side, g.torso, chain.upper);
 		}
 	}
@@ -189,7 +191,10 @@ void eb_arm_solver_step(eb_arm_solver_state *state, eb_arm_solver_kind kind,
 	for (int k = 0; k < EB_ARM_SOLVER_COUNT; k++)
 		state->warm_valid[k] = ran[k];
 	eb_arm_chain_finish(&g, &chain, out_pose);
-	eb_arm_chain_to_local(&g, &chain, &state->output);
+	if (mixed)
+		eb_arm_chain_to_local(&g, &chain, &state->output);
+	else
+		state->output = state->warm[kind]; /* run_kind's torso-relative copy of chain */
 	state->output_pose = *out_pose;
 	state->kind = kind;
 	state->has_output = true;
