@@ -164,7 +164,7 @@ float eb_arm_flexion_for_reach(const eb_arm_goal *goal)
 	float dist = glm_clamp(glm_vec3_distance((float *)goal->wrist, (float *)goal->shoulder),
 	                       fabsf(l1 - l2), l1 + l2);
 	/* sine from the triangle's area (Heron): exact near full extension */
-	float area4 = sqrtf(fmaxf((l1 + l2 + dist) * (l2 + dist - l1) * (l1 + dist - l2) * (l1 + l2 - dist), 0.0f));
+	float area4 = sqrtf(glm_max((l1 + l2 + dist) * (l2 + dist - l1) * (l1 + dist - l2) * (l1 + l2 - dist), 0.0f));
 
 	return eb_limit_elbow(eb_joint_limits_default(),
 	                      atan2f(area4 / (2.0f * l1 * l2), (dist * dist - l1 * l1 - l2 * l2) / (2.0f * l1 * l2)));

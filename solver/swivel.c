@@ -60,7 +60,7 @@ void eb_swivel_pole(const eb_arm_goal *goal, vec3 out_pole)
 	const eb_joint_limits *limits = eb_joint_limits_default();
 	const float l1 = goal->upper_length, l2 = goal->lower_length;
 	const float reach_max = l1 + l2;
-	const float reach_min = sqrtf(fmaxf(l1 * l1 + l2 * l2 + 2.0f * l1 * l2 * limits->cos_elbow_max, 0.0f));
+	const float reach_min = sqrtf(glm_max(l1 * l1 + l2 * l2 + 2.0f * l1 * l2 * limits->cos_elbow_max, 0.0f));
 	vec3 u, hand_axis, away, prior, want;
 
 	glm_vec3_copy((float *)goal->pole, out_pole);
@@ -74,7 +74,7 @@ void eb_swivel_pole(const eb_arm_goal *goal, vec3 out_pole)
 	/* radius of the elbow's circle over the forearm: how far a turn of the
 	 * swivel swings the forearm */
 	float cos_shoulder = (l1 * l1 + dist * dist - l2 * l2) / (2.0f * l1 * dist);
-	float radius = l1 * sqrtf(fmaxf(1.0f - cos_shoulder * cos_shoulder, 0.0f));
+	float radius = l1 * sqrtf(glm_max(1.0f - cos_shoulder * cos_shoulder, 0.0f));
 
 	/* the forearm runs from the elbow along the hand's axis to the wrist, so
 	 * the elbow lies against that axis off the line */

@@ -19,7 +19,7 @@ int eb_two_bone_solve(const eb_arm_goal *goal, const eb_arm_chain *warm_local, e
 	const eb_joint_limits *limits = eb_joint_limits_default();
 	float l1 = goal->upper_length, l2 = goal->lower_length;
 	float reach_max = l1 + l2;
-	float reach_min = sqrtf(fmaxf(l1 * l1 + l2 * l2 + 2.0f * l1 * l2 * limits->cos_elbow_max, 0.0f));
+	float reach_min = sqrtf(glm_max(l1 * l1 + l2 * l2 + 2.0f * l1 * l2 * limits->cos_elbow_max, 0.0f));
 	float dist, area4, cos_elbow, cos_shoulder, sin_shoulder, norm, elbow;
 	eb_arm_chain start;
 	vec3 u, n, hint, bone, hinge;
@@ -40,7 +40,7 @@ int eb_two_bone_solve(const eb_arm_goal *goal, const eb_arm_chain *warm_local, e
 
 	/* sines from the triangle's area (Heron) keep the angles exact near full
 	 * extension, where acos of a cosine near 1 loses half its digits */
-	area4 = sqrtf(fmaxf((l1 + l2 + dist) * (l2 + dist - l1) * (l1 + dist - l2) * (l1 + l2 - dist), 0.0f));
+	area4 = sqrtf(glm_max((l1 + l2 + dist) * (l2 + dist - l1) * (l1 + dist - l2) * (l1 + l2 - dist), 0.0f));
 	cos_elbow = (dist * dist - l1 * l1 - l2 * l2) / (2.0f * l1 * l2);
 	elbow = eb_limit_elbow(limits, atan2f(area4 / (2.0f * l1 * l2), cos_elbow));
 	/* the shoulder's angle off the goal line: cosine and sine share a factor */
