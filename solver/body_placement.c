@@ -13,6 +13,8 @@
 static float
 wrap_angle(float a)
 {
+	if (fabsf(a) <= GLM_PIf)
+		return a; /* what remainderf gives there, exactly */
 	return remainderf(a, 2.0f * GLM_PIf);
 }
 
