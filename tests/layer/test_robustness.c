@@ -207,6 +207,25 @@ static bool app_frame(app *a, bool sync)
 	return true;
 }
 
+/* app_open, then the app's set attached before the session begins: an
+ * application that attaches at once. */
+static void app_open_attached(app *a, bool extension)
+{
+	app_open(a, extension);
+	XR_OK(app_attach(a));
+	app_begin(a);
+}
+
+/* Runs up to `frames` synced frames; the index of the first that failed, -1 if none did. */
+static int first_failed_frame(app *a, int frames)
+{
+	for (int i = 0; i < frames; i++) {
+		if (!app_frame(a, true))
+			return i;
+	}
+	return -1;
+}
+
 static void app_close(app *a)
 {
 	if (a->instance)
@@ -475,9 +494,7 @@ static void sequential_sessions_each_publish(void **state)
 	int64_t created[3];
 	for (int round = 0; round < 3; round++) {
 		app a;
-		app_open(&a, round != 1); /* with and without the extension: shared memory either way */
-		XR_OK(app_attach(&a));
-		app_begin(&a);
+		app_open_attached(&a, round != 1); /* with and without the extension: shared memory either way */
 		assert_publishes(&a, &created[round]);
 		app_close(&a);
 		ebt_shm_reader *reader;
@@ -501,15 +518,8 @@ static void lost_session_in_sync_reaches_the_app(void **state)
 	for (int layer = 0; layer < 2; layer++) {
 		use_layer(layer);
 		app a;
-		app_open(&a, layer);
-		XR_OK(app_attach(&a));
-		app_begin(&a);
-		int failed_at = -1;
-		for (int i = 0; i < 40 && failed_at < 0; i++) {
-			if (!app_frame(&a, true))
-				failed_at = i;
-		}
-		assert_int_equal(failed_at, 29);
+		app_open_attached(&a, layer);
+		assert_int_equal(first_failed_frame(&a, 40), 29);
 		assert_int_equal(a.sync_result, XR_ERROR_SESSION_LOST);
 		if (layer)
 			assert_false(avatar_at(&a, a.display_time + 1, NULL));
@@ -525,15 +535,8 @@ static void lost_session_in_wait_frame_reaches_the_app(void **state)
 	use_config(NULL);
 	setenv("EMBODY_REPLAY_FAIL", "xrWaitFrame:20", 1);
 	app a;
-	app_open(&a, true);
-	XR_OK(app_attach(&a));
-	app_begin(&a);
-	int failed_at = -1;
-	for (int i = 0; i < 30 && failed_at < 0; i++) {
-		if (!app_frame(&a, true))
-			failed_at = i;
-	}
-	assert_int_equal(failed_at, 19);
+	app_open_attached(&a, true);
+	assert_int_equal(first_failed_frame(&a, 30), 19);
 	assert_int_equal(a.wait_result, XR_ERROR_SESSION_LOST);
 	assert_false(avatar_at(&a, a.display_time + 1, NULL));
 	app_close(&a);
@@ -553,9 +556,7 @@ static void runtime_events_keep_their_order(void **state)
 	for (int layer = 0; layer < 2; layer++) {
 		use_layer(layer);
 		app a;
-		app_open(&a, layer);
-		XR_OK(app_attach(&a));
-		app_begin(&a);
+		app_open_attached(&a, layer);
 		for (int i = 0; i < 3; i++)
 			assert_true(app_frame(&a, true));
 		if (layer) {
