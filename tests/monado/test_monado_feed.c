@@ -215,6 +215,25 @@ static void greet(int fd, const char header[8])
 	write_exactly(fd, packet, sizeof(packet)); /* latest */
 }
 
+/* The feeder on the trace, sending to `port`, with one more option and its
+ * value (either may be NULL: then the list ends there). */
+static child spawn_feeder(uint16_t port, const char *option, const char *value)
+{
+	char port_text[16];
+	snprintf(port_text, sizeof(port_text), "%u", (unsigned)port);
+	const char *argv[] = {g_feeder, g_trace_path, "--port", port_text, option, value, NULL};
+	return spawn(argv);
+}
+
+/* The head the hub greeted with: what a packet says until the trace has a valid head. */
+static eb_pose hub_head(void)
+{
+	eb_pose head;
+	memcpy(head.orientation, HUB_HEAD, sizeof(head.orientation));
+	memcpy(head.position, HUB_HEAD + 4, sizeof(head.position));
+	return head;
+}
+
 /* ---- what a packet must say ---------------------------------------------------------- */
 
 static void expect_pose(const uint8_t *p, size_t at, const eb_pose *pose)
@@ -278,6 +297,17 @@ static void expect_packet(const uint8_t *p, size_t index, eb_pose *io_head)
 	expect_controller(p, RIGHT, &f->hands[EB_SIDE_RIGHT], false);
 }
 
+/* The trace's frames, one packet each, in order. */
+static void expect_every_packet(int conn)
+{
+	eb_pose head = hub_head();
+	for (size_t i = 0; i < FRAMES; i++) {
+		uint8_t packet[PACKET];
+		assert_true(read_exactly(conn, packet, sizeof(packet)));
+		expect_packet(packet, i, &head);
+	}
+}
+
 /* ---- tests ----------------------------------------------------------------------------- */
 
 static void test_step_mode_packets(void **unused)
@@ -285,18 +315,13 @@ static void test_step_mode_packets(void **unused)
 	(void)unused;
 	uint16_t port;
 	int listener = listen_loopback(&port);
-	char port_text[16];
-	snprintf(port_text, sizeof(port_text), "%u", (unsigned)port);
-	const char *argv[] = {g_feeder, g_trace_path, "--port", port_text, "--step", NULL};
-	child c = spawn(argv);
+	child c = spawn_feeder(port, "--step", NULL);
 	int conn = accept_within(listener);
 	greet(conn, "mndrmt3\0");
 
 	FILE *answers = fdopen(dup(c.out), "r");
 	assert_non_null(answers);
-	eb_pose head;
-	memcpy(head.orientation, HUB_HEAD, sizeof(head.orientation));
-	memcpy(head.position, HUB_HEAD + 4, sizeof(head.position));
+	eb_pose head = hub_head();
 	for (size_t i = 0; i < FRAMES; i++) {
 		uint8_t packet[PACKET];
 		/* nothing arrives before it is asked for */
@@ -327,20 +352,10 @@ static void test_realtime_mode_packets(void **unused)
 	(void)unused;
 	uint16_t port;
 	int listener = listen_loopback(&port);
-	char port_text[16];
-	snprintf(port_text, sizeof(port_text), "%u", (unsigned)port);
-	const char *argv[] = {g_feeder, g_trace_path, "--port", port_text, NULL};
-	child c = spawn(argv);
+	child c = spawn_feeder(port, NULL, NULL);
 	int conn = accept_within(listener);
 	greet(conn, "mndrmt3\0");
-	eb_pose head;
-	memcpy(head.orientation, HUB_HEAD, sizeof(head.orientation));
-	memcpy(head.position, HUB_HEAD + 4, sizeof(head.position));
-	for (size_t i = 0; i < FRAMES; i++) {
-		uint8_t packet[PACKET];
-		assert_true(read_exactly(conn, packet, sizeof(packet)));
-		expect_packet(packet, i, &head);
-	}
+	expect_every_packet(conn);
 	uint8_t extra;
 	assert_false(read_exactly(conn, &extra, 1));
 	char err[1024];
@@ -372,10 +387,7 @@ static void test_refuses_a_hub_of_another_protocol(void **unused)
 	(void)unused;
 	uint16_t port;
 	int listener = listen_loopback(&port);
-	char port_text[16];
-	snprintf(port_text, sizeof(port_text), "%u", (unsigned)port);
-	const char *argv[] = {g_feeder, g_trace_path, "--port", port_text, NULL};
-	child c = spawn(argv);
+	child c = spawn_feeder(port, NULL, NULL);
 	int conn = accept_within(listener);
 	greet(conn, "mndrmt2\0");
 	char err[1024];
@@ -396,10 +408,7 @@ static void test_hub_that_breaks_off(void **unused)
 	for (int variant = 0; variant < 2; variant++) {
 		uint16_t port;
 		int listener = listen_loopback(&port);
-		char port_text[16];
-		snprintf(port_text, sizeof(port_text), "%u", (unsigned)port);
-		const char *argv[] = {g_feeder, g_trace_path, "--port", port_text, NULL};
-		child c = spawn(argv);
+		child c = spawn_feeder(port, NULL, NULL);
 		int conn = accept_within(listener);
 		uint8_t half[100];
 		memset(half, 0, sizeof(half));
@@ -431,10 +440,7 @@ static void test_waits_for_the_hub(void **unused)
 	uint16_t port;
 	int listener = listen_loopback(&port);
 	close(listener); /* nobody listens on it yet */
-	char port_text[16];
-	snprintf(port_text, sizeof(port_text), "%u", (unsigned)port);
-	const char *argv[] = {g_feeder, g_trace_path, "--port", port_text, "--wait", "20", NULL};
-	child c = spawn(argv);
+	child c = spawn_feeder(port, "--wait", "20");
 	struct timespec pause = {0, 300 * 1000 * 1000};
 	nanosleep(&pause, NULL); /* let it be refused a few times */
 	listener = socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
@@ -446,14 +452,7 @@ static void test_waits_for_the_hub(void **unused)
 	assert_int_equal(listen(listener, 1), 0);
 	int conn = accept_within(listener);
 	greet(conn, "mndrmt3\0");
-	eb_pose head;
-	memcpy(head.orientation, HUB_HEAD, sizeof(head.orientation));
-	memcpy(head.position, HUB_HEAD + 4, sizeof(head.position));
-	for (size_t i = 0; i < FRAMES; i++) {
-		uint8_t packet[PACKET];
-		assert_true(read_exactly(conn, packet, sizeof(packet)));
-		expect_packet(packet, i, &head);
-	}
+	expect_every_packet(conn);
 	char err[1024];
 	assert_int_equal(finish(&c, err, sizeof(err)), 0);
 	close(conn);
@@ -466,10 +465,7 @@ static void test_no_hub(void **unused)
 	uint16_t port;
 	int listener = listen_loopback(&port);
 	close(listener); /* a port nobody listens on */
-	char port_text[16];
-	snprintf(port_text, sizeof(port_text), "%u", (unsigned)port);
-	const char *argv[] = {g_feeder, g_trace_path, "--port", port_text, NULL};
-	child c = spawn(argv);
+	child c = spawn_feeder(port, NULL, NULL);
 	char err[1024];
 	assert_int_equal(finish(&c, err, sizeof(err)), 1);
 	assert_non_null(strstr(err, "cannot connect"));
