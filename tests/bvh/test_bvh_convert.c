@@ -64,6 +64,13 @@ static void load(const char *name, converted *out)
 		fail_msg("%s", err);
 }
 
+/* A file of the assimp test models, converted with `o`. */
+static void load_and_convert(const char *name, const bvh_convert_options *o, converted *out)
+{
+	load(name, out);
+	convert_file(&out->file, o, out);
+}
+
 static void release(converted *c)
 {
 	ebt_trace_fini(&c->trace);
@@ -82,6 +89,13 @@ static void synth_at_30hz(synth_options *s, bvh_convert_options *o)
 	synth_defaults(s);
 	bvh_convert_options_init_default(o);
 	o->rate = 30.0;
+}
+
+/* The default synthetic file converted at 30 Hz; `s` and `o` stay for variants of it. */
+static void convert_default_synth(synth_options *s, bvh_convert_options *o, converted *out)
+{
+	synth_at_30hz(s, o);
+	convert_synth(s, o, out);
 }
 
 /* The synthetic file parses but does not convert, for a reason containing `why`. */
@@ -197,11 +211,10 @@ static void test_assimp_files_convert(void **state)
 {
 	(void)state;
 	for (size_t i = 0; i < sizeof(assimp_files) / sizeof(assimp_files[0]); i++) {
-		converted c = {0};
-		load(assimp_files[i], &c);
 		bvh_convert_options o;
 		bvh_convert_options_init_default(&o);
-		convert_file(&c.file, &o, &c);
+		converted c = {0};
+		load_and_convert(assimp_files[i], &o, &c);
 		const ebt_trace *t = &c.trace;
 		double clip = (c.file.frame_count - 1) * c.file.frame_time;
 		assert_true(fabs(ebt_trace_duration(t) - (c.info.motion_start + clip)) < 1.0 / 90.0 + 1e-9);
@@ -275,9 +288,8 @@ static void test_naming_styles_give_the_same_truth(void **state)
 	(void)state;
 	bvh_convert_options o;
 	synth_options s;
-	synth_at_30hz(&s, &o);
 	converted base = {0};
-	convert_synth(&s, &o, &base);
+	convert_default_synth(&s, &o, &base);
 	assert_string_equal(base.info.mapping.preset, "cmu");
 	assert_orientations_follow_bones(&base);
 	static const char *const presets[] = {"collar", "suffix"};
@@ -322,9 +334,8 @@ static void test_channel_orders_give_the_same_truth(void **state)
 	(void)state;
 	bvh_convert_options o;
 	synth_options s;
-	synth_at_30hz(&s, &o);
 	converted base = {0};
-	convert_synth(&s, &o, &base);
+	convert_default_synth(&s, &o, &base);
 	static const char *const orders[] = {"XYZ", "YXZ", "ZYX"};
 	for (int positions = 0; positions < 2; positions++) {
 		for (size_t i = 0; i < sizeof(orders) / sizeof(orders[0]); i++) {
@@ -344,9 +355,8 @@ static void test_rest_axes_give_the_same_truth(void **state)
 	(void)state;
 	bvh_convert_options o;
 	synth_options s;
-	synth_at_30hz(&s, &o);
 	converted base = {0};
-	convert_synth(&s, &o, &base);
+	convert_default_synth(&s, &o, &base);
 	assert_true(base.info.reference_is_rest);
 	static const struct {
 		synth_axis arm, all;
@@ -479,11 +489,10 @@ static void test_calibration_segment_is_the_files_tpose(void **state)
 	release(&c);
 
 	/* CMU's skeleton: span = 2 × (clavicle + upper arm + forearm + hand) of the file */
-	converted cmu = {0};
-	load("01_01.bvh", &cmu);
 	bvh_convert_options_init_default(&o);
 	o.duration = 1.0;
-	convert_file(&cmu.file, &o, &cmu);
+	converted cmu = {0};
+	load_and_convert("01_01.bvh", &o, &cmu);
 	const bvh_file *f = &cmu.file;
 	double arms = 0.0, hands = 0.0;
 	static const char *const names[][4] = {{"LeftArm", "LeftForeArm", "LeftHand", "LeftHand"},
@@ -525,10 +534,8 @@ static void test_solver_calibrates_on_the_segment(void **state)
 	synth_options s;
 	synth_defaults(&s);
 	convert_synth(&s, &o, &all[0]);
-	load("Boxing_Toes.bvh", &all[1]);
-	convert_file(&all[1].file, &o, &all[1]);
-	load("01_01.bvh", &all[2]);
-	convert_file(&all[2].file, &o, &all[2]);
+	load_and_convert("Boxing_Toes.bvh", &o, &all[1]);
+	load_and_convert("01_01.bvh", &o, &all[2]);
 	for (int i = 0; i < 3; i++) {
 		eb_config config;
 		eb_config_init_default(&config);
