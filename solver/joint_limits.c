@@ -32,6 +32,12 @@ static const eb_joint_limits default_limits = {
 	.cos_half_twist_max = 0.34202014f,
 	.sin_half_wrist_swing = 0.64278761f,
 	.cos_half_wrist_swing = 0.76604444f,
+	.sin_cone_forward = 0.70710678f,
+	.cos_cone_forward = 0.70710678f,
+	.sin_twist_min = -0.90630779f,
+	.cos_twist_min = -0.42261826f,
+	.sin_twist_max = 0.64278761f,
+	.cos_twist_max = -0.76604444f,
 };
 
 void eb_joint_limits_derive(eb_joint_limits *limits)
@@ -47,6 +53,12 @@ void eb_joint_limits_derive(eb_joint_limits *limits)
 	limits->cos_half_twist_max = cosf(limits->shoulder_twist_max * 0.5f);
 	limits->sin_half_wrist_swing = sinf(limits->wrist_swing_max * 0.5f);
 	limits->cos_half_wrist_swing = cosf(limits->wrist_swing_max * 0.5f);
+	limits->sin_cone_forward = sinf(limits->shoulder_cone_forward);
+	limits->cos_cone_forward = cosf(limits->shoulder_cone_forward);
+	limits->sin_twist_min = sinf(limits->shoulder_twist_min);
+	limits->cos_twist_min = cosf(limits->shoulder_twist_min);
+	limits->sin_twist_max = sinf(limits->shoulder_twist_max);
+	limits->cos_twist_max = cosf(limits->shoulder_twist_max);
 }
 
 const eb_joint_limits *eb_joint_limits_default(void)
@@ -139,8 +151,7 @@ static bool clearly_within(const eb_joint_limits *limits, float sign, versor rel
 void eb_limit_shoulder_frame(const eb_joint_limits *limits, eb_side side, versor torso, mat3 out_frame)
 {
 	/* the neutral arm: a turn by angle t about +Y (t = side * cone forward) */
-	float sh = eb_arm_side_sign(side) * limits->sin_half_cone_forward, ch = limits->cos_half_cone_forward;
-	float c = ch * ch - sh * sh, s = 2.0f * sh * ch;
+	float c = limits->cos_cone_forward, s = eb_arm_side_sign(side) * limits->sin_cone_forward;
 	mat3 t;
 
 	glm_quat_mat3(torso, t);
@@ -170,13 +181,9 @@ bool eb_limit_shoulder_clearly_within(const eb_joint_limits *limits, mat3 frame,
 	float s = glm_vec3_dot(frame[2], upper_axes[1]) - glm_vec3_dot(frame[1], upper_axes[2]);
 	/* the excluded twists lie on the short arc from max to min (+360):
 	 * inside the range means clearly before max or clearly after min */
-	float sh = limits->sin_half_twist_max, ch = limits->cos_half_twist_max;
-	float cos_max = 1.0f - 2.0f * sh * sh, sin_max = 2.0f * sh * ch;
-	sh = limits->sin_half_twist_min;
-	ch = limits->cos_half_twist_min;
-	float cos_min = 1.0f - 2.0f * sh * sh, sin_min = 2.0f * sh * ch;
 	float margin = EB_SHOULDER_CLEAR_MARGIN * k;
-	return cos_max * s - sin_max * c < -margin || c * sin_min - s * cos_min < -margin;
+	return limits->cos_twist_max * s - limits->sin_twist_max * c < -margin ||
+	       c * limits->sin_twist_min - s * limits->cos_twist_min < -margin;
 }
 
 void eb_limit_shoulder_measure(const eb_joint_limits *limits, eb_side side, versor torso,

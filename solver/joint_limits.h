@@ -32,6 +32,9 @@ typedef struct eb_joint_limits {
 	float sin_half_twist_min, cos_half_twist_min;
 	float sin_half_twist_max, cos_half_twist_max;
 	float sin_half_wrist_swing, cos_half_wrist_swing;
+	float sin_cone_forward, cos_cone_forward;
+	float sin_twist_min, cos_twist_min;
+	float sin_twist_max, cos_twist_max;
 } eb_joint_limits;
 
 /* Elbow 0..150 deg; shoulder cone 125 deg around the T-pose arm turned 45 deg
