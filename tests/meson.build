@@ -43,8 +43,8 @@ test('monado_feed', executable('test_monado_feed',
 # replay-runtime output in the monado-feed suite. [forward area]
 monado_check_exe = executable('monado_check', 'monado/monado_check.c',
   dependencies: [cjson_dep, m_dep])
-monado_probe_exe = executable('monado_probe', 'monado/monado_probe.c',
-  include_directories: include_directories('../layer/include'),
+monado_probe_exe = executable('monado_probe', 'monado/monado_probe.c', '../tools/xr_query.c',
+  include_directories: include_directories('../layer/include', '../tools'),
   dependencies: [openxr_loader_dep, cjson_dep])
 replay_runtime_manifest = meson.project_build_root() / 'tools' / 'replay-runtime' / 'embody_replay_runtime.json'
 bundled_trace = meson.current_source_dir() / 'data' / 'cmu_01_01_short.trace.json'

@@ -28,6 +28,8 @@
 
 #include <embody/XR_EMBODYX_avatar_pose.h>
 
+#include "xr_query.h"
+
 #define HANDS 2
 #define READY_TIMEOUT_POLLS 2000 /* x 5 ms */
 
@@ -57,29 +59,10 @@ static bool ok(probe *p, XrResult r, const char *what)
 {
 	if (XR_SUCCEEDED(r))
 		return true;
-	char name[XR_MAX_RESULT_STRING_SIZE] = "";
-	if (p->instance == XR_NULL_HANDLE || XR_FAILED(xrResultToString(p->instance, r, name)))
-		snprintf(name, sizeof(name), "%d", (int)r);
+	char name[XR_MAX_RESULT_STRING_SIZE];
+	ebt_xr_result_name(p->instance, r, name);
 	fprintf(stderr, "monado_probe: %s failed: %s\n", what, name);
 	return false;
-}
-
-static bool has_extension(const char *name)
-{
-	uint32_t n = 0;
-	if (XR_FAILED(xrEnumerateInstanceExtensionProperties(NULL, 0, &n, NULL)))
-		return false;
-	XrExtensionProperties *props = calloc(n, sizeof(*props));
-	if (props == NULL)
-		return false;
-	for (uint32_t i = 0; i < n; i++)
-		props[i].type = XR_TYPE_EXTENSION_PROPERTIES;
-	bool found = false;
-	if (XR_SUCCEEDED(xrEnumerateInstanceExtensionProperties(NULL, n, &n, props)))
-		for (uint32_t i = 0; i < n && !found; i++)
-			found = strcmp(props[i].extensionName, name) == 0;
-	free(props);
-	return found;
 }
 
 static bool create(probe *p, const char *profile)
@@ -89,7 +72,7 @@ static bool create(probe *p, const char *profile)
 	                            XR_EMBODYX_AVATAR_POSE_EXTENSION_NAME};
 	uint32_t extension_count = p->avatar_out ? 3 : 2;
 	for (uint32_t i = 0; i < extension_count; i++)
-		if (!has_extension(extensions[i])) {
+		if (!ebt_xr_offers_extension(extensions[i])) {
 			fprintf(stderr, "monado_probe: %s is not offered (%s)\n", extensions[i],
 			        i == 2 ? "is the embody layer enabled?" : "not a headless-capable runtime");
 			return false;

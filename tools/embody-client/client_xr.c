@@ -1,5 +1,6 @@
 /* Instance, session and reference spaces of embody-client, and its events. */
 #include "client.h"
+#include "xr_query.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -9,44 +10,24 @@ bool ebc_check(ebc_client *client, XrResult result, const char *what)
 {
 	if (XR_SUCCEEDED(result))
 		return true;
-	char name[XR_MAX_RESULT_STRING_SIZE] = ""; /* core validation strlen()s it before the call */
-	if (client->instance == XR_NULL_HANDLE ||
-	    XR_FAILED(xrResultToString(client->instance, result, name)))
-		snprintf(name, sizeof(name), "%d", (int)result);
+	char name[XR_MAX_RESULT_STRING_SIZE];
+	ebt_xr_result_name(client->instance, result, name);
 	fprintf(stderr, "embody-client: %s failed: %s\n", what, name);
 	return false;
-}
-
-static bool runtime_has(const char *extension)
-{
-	uint32_t n = 0;
-	if (XR_FAILED(xrEnumerateInstanceExtensionProperties(NULL, 0, &n, NULL)) || n == 0)
-		return false;
-	XrExtensionProperties *props = calloc(n, sizeof(*props));
-	if (props == NULL)
-		return false;
-	for (uint32_t i = 0; i < n; i++)
-		props[i].type = XR_TYPE_EXTENSION_PROPERTIES;
-	bool found = false;
-	if (XR_SUCCEEDED(xrEnumerateInstanceExtensionProperties(NULL, n, &n, props)))
-		for (uint32_t i = 0; i < n && !found; i++)
-			found = strcmp(props[i].extensionName, extension) == 0;
-	free(props);
-	return found;
 }
 
 static bool create_instance(ebc_client *c)
 {
 	const char *names[2 + EBC_MAX_EXTENSIONS];
 	uint32_t count = 0;
-	if (!runtime_has(XR_MND_HEADLESS_EXTENSION_NAME)) {
+	if (!ebt_xr_offers_extension(XR_MND_HEADLESS_EXTENSION_NAME)) {
 		fprintf(stderr, "embody-client: the runtime does not offer %s\n",
 		        XR_MND_HEADLESS_EXTENSION_NAME);
 		return false;
 	}
 	names[count++] = XR_MND_HEADLESS_EXTENSION_NAME;
 	if (c->options.no_frame_loop) {
-		if (!runtime_has("XR_KHR_convert_timespec_time")) {
+		if (!ebt_xr_offers_extension("XR_KHR_convert_timespec_time")) {
 			fprintf(stderr, "embody-client: --no-frame-loop needs XR_KHR_convert_timespec_time, "
 			                "which the runtime does not offer\n");
 			return false;
