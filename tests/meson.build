@@ -200,7 +200,7 @@ test('layer_negotiate', executable('test_layer_negotiate', 'layer/test_negotiate
     dependencies: [layer_internal_dep, cmocka_dep, dl_dep]),
   args: [embody_layer.full_path()], depends: [embody_layer],
   suite: 'layer')
-test('layer_stack', executable('test_layer_stack', 'layer/test_stack.c', '../tools/layer-bench/stack_app.c',
+test('layer_stack', executable('test_layer_stack', 'layer/test_stack.c', 'layer/loader_env.c', '../tools/layer-bench/stack_app.c',
     include_directories: [layer_inc, include_directories('../tools/layer-bench')],
     dependencies: [embody_trace_dep, solver_dep, openxr_loader_dep, cmocka_dep, m_dep]),
   args: [meson.project_build_root() / 'tools' / 'replay-runtime' / 'embody_replay_runtime.json',
@@ -237,7 +237,7 @@ test('layer_example_matches_doc', executable('test_layer_example_doc', 'layer/te
   args: [meson.project_source_root() / 'docs' / 'extension.md', meson.current_source_dir() / 'layer' / 'example_app.c'],
   suite: 'layer')
 # Late attach, no frame loop, sequential sessions, lost sessions, event order (docs/extension.md).
-test('layer_robustness', executable('test_layer_robustness', 'layer/test_robustness.c',
+test('layer_robustness', executable('test_layer_robustness', 'layer/test_robustness.c', 'layer/loader_env.c',
     include_directories: layer_inc,
     dependencies: [embody_shm_reader_dep, openxr_loader_dep, cjson_dep, cmocka_dep]),
   args: [meson.project_build_root() / 'tools' / 'replay-runtime' / 'embody_replay_runtime.json',

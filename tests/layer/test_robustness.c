@@ -22,6 +22,7 @@
 #include <openxr/openxr.h>
 
 #include "embody/XR_EMBODYX_avatar_pose.h"
+#include "loader_env.h"
 #include "shm_reader.h"
 
 #define LAYER "XR_APILAYER_NOVENDOR_embody"
@@ -596,20 +597,9 @@ static void runtime_events_keep_their_order(void **state)
 static int group_setup(void **state)
 {
 	(void)state;
-	if (!mkdtemp(work_dir))
+	if (!loader_env_setup(work_dir, runtime_manifest))
 		return -1;
-	char path[700];
-	snprintf(path, sizeof(path), "%s/state", work_dir);
-	mkdir(path, 0700);
-	setenv("XDG_STATE_HOME", path, 1);
-	snprintf(path, sizeof(path), "%s/config", work_dir);
-	mkdir(path, 0700);
-	setenv("XDG_CONFIG_HOME", path, 1);
-	setenv("XR_RUNTIME_JSON", runtime_manifest, 1);
 	setenv("EMBODY_REPLAY_TRACE", trace_path, 1);
-	setenv("EMBODY_REPLAY_FAST", "1", 1);
-	unsetenv("EMBODY_REPLAY_LOOP");
-	unsetenv("EMBODY_REPLAY_CONTROLLER");
 	unsetenv("EMBODY_REPLAY_FAIL");
 	unsetenv("EMBODY_REPLAY_INPUT_NOW");
 	unsetenv("EMBODY_ENABLE");
@@ -620,9 +610,7 @@ static int group_setup(void **state)
 static int group_teardown(void **state)
 {
 	(void)state;
-	char command[800];
-	snprintf(command, sizeof(command), "rm -rf '%s'", work_dir);
-	return system(command) == 0 ? 0 : -1;
+	return loader_env_remove(work_dir) ? 0 : -1;
 }
 
 int main(int argc, char **argv)

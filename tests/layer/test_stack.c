@@ -18,6 +18,7 @@
 #include <cglm/vec3.h>
 
 #include "embody/avatar.h"
+#include "loader_env.h"
 #include "stack_app.h"
 #include "trace.h"
 
@@ -151,16 +152,10 @@ static void enable_explicit(const char *layers)
 static int group_setup(void **state)
 {
 	(void)state;
-	if (!mkdtemp(work_dir))
+	if (!loader_env_setup(work_dir, runtime_manifest))
 		return -1;
-	char path[700];
-	snprintf(path, sizeof(path), "%s/state", work_dir);
-	mkdir(path, 0700);
-	setenv("XDG_STATE_HOME", path, 1);
-	snprintf(path, sizeof(path), "%s/config", work_dir);
-	mkdir(path, 0700);
-	setenv("XDG_CONFIG_HOME", path, 1);
 	unsetenv("EMBODY_CONFIG");
+	char path[700];
 	snprintf(path, sizeof(path), "%s/data", work_dir);
 	mkdir(path, 0700);
 	setenv("XDG_DATA_HOME", path, 1);
@@ -168,10 +163,6 @@ static int group_setup(void **state)
 	mkdir(path, 0700);
 	setenv("XDG_DATA_DIRS", path, 1);
 	setenv("XDG_CONFIG_DIRS", path, 1);
-	setenv("XR_RUNTIME_JSON", runtime_manifest, 1);
-	setenv("EMBODY_REPLAY_FAST", "1", 1);
-	unsetenv("EMBODY_REPLAY_LOOP");
-	unsetenv("EMBODY_REPLAY_CONTROLLER");
 	write_trace();
 	setenv("EMBODY_REPLAY_TRACE", trace_path, 1);
 	return 0;
@@ -180,9 +171,7 @@ static int group_setup(void **state)
 static int group_teardown(void **state)
 {
 	(void)state;
-	char command[800];
-	snprintf(command, sizeof(command), "rm -rf '%s'", work_dir);
-	return system(command) == 0 ? 0 : -1;
+	return loader_env_remove(work_dir) ? 0 : -1;
 }
 
 /* ---- 1. enabling */

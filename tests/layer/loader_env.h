@@ -1,0 +1,18 @@
+/* The environment of a test that runs an application through the real
+ * Khronos loader on the replay runtime: a fresh folder holding the layer's
+ * state and config homes, and the runtime fast and unlooped. */
+#ifndef EMBODY_TEST_LOADER_ENV_H
+#define EMBODY_TEST_LOADER_ENV_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+/* mkdtemp(dir_template), its state/ and config/ as XDG_STATE_HOME and
+ * XDG_CONFIG_HOME, XR_RUNTIME_JSON = runtime_manifest, EMBODY_REPLAY_FAST=1,
+ * no EMBODY_REPLAY_LOOP or EMBODY_REPLAY_CONTROLLER. False if the folder
+ * cannot be made. */
+bool loader_env_setup(char *dir_template, const char *runtime_manifest);
+/* Removes the folder and all in it; false if that failed. */
+bool loader_env_remove(const char *dir);
+
+#endif
