@@ -152,9 +152,14 @@ void eb_limit_shoulder_frame(const eb_joint_limits *limits, eb_side side, versor
 {
 	/* the neutral arm: a turn by angle t about +Y (t = side * cone forward) */
 	float c = limits->cos_cone_forward, s = eb_arm_side_sign(side) * limits->sin_cone_forward;
+	versor unit;
 	mat3 t;
 
-	glm_quat_mat3(torso, t);
+	/* glm_quat_mat3 wants a unit quaternion; the limit itself takes any */
+	glm_quat_copy(torso, unit);
+	if (fabsf(glm_vec4_norm2(unit) - 1.0f) > 1e-5f)
+		glm_quat_normalize(unit);
+	glm_quat_mat3(unit, t);
 	glm_vec3_scale(t[0], c, out_frame[0]);
 	glm_vec3_muladds(t[2], -s, out_frame[0]);
 	glm_vec3_copy(t[1], out_frame[1]);
