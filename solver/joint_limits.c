@@ -12,7 +12,7 @@
  * 110 deg cone and -100..120 deg of twist, 1 % of reachable wrists in the
  * assimp BVH clips were held back; at these values 4 of ~16,000. The cone
  * still excludes the arm pointing backward across the back. */
-static const eb_joint_limits default_limits = {
+const eb_joint_limits eb_joint_limits_defaults = {
 	.elbow_min = 0.0f,
 	.elbow_max = 150.0f * GLM_PIf / 180.0f,
 	.shoulder_cone_forward = 45.0f * GLM_PIf / 180.0f,
@@ -59,11 +59,6 @@ void eb_joint_limits_derive(eb_joint_limits *limits)
 	limits->cos_twist_min = cosf(limits->shoulder_twist_min);
 	limits->sin_twist_max = sinf(limits->shoulder_twist_max);
 	limits->cos_twist_max = cosf(limits->shoulder_twist_max);
-}
-
-const eb_joint_limits *eb_joint_limits_default(void)
-{
-	return &default_limits;
 }
 
 float eb_limit_elbow(const eb_joint_limits *limits, float elbow)

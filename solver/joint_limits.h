@@ -39,7 +39,11 @@ typedef struct eb_joint_limits {
 
 /* Elbow 0..150 deg; shoulder cone 125 deg around the T-pose arm turned 45 deg
  * forward, twist -115..+140 deg; wrist swing 80 deg. */
-const eb_joint_limits *eb_joint_limits_default(void);
+extern const eb_joint_limits eb_joint_limits_defaults;
+static inline const eb_joint_limits *eb_joint_limits_default(void)
+{
+	return &eb_joint_limits_defaults;
+}
 
 /* Fills the derived fields from the angles. */
 void eb_joint_limits_derive(eb_joint_limits *limits);
