@@ -329,3 +329,14 @@ if is_variable('embody_eval_exe')
     env: {'LSAN_OPTIONS': 'suppressions=' + meson.current_source_dir() / 'eval' / 'lsan.supp'},
     suite: 'eval')
 endif
+
+# --- the replay demo's report [lead]
+if cairo_dep.found()
+  test('demo_summary_stack', find_program('demo/summary_stack.sh'),
+    args: [meson.project_build_root() / 'tools' / 'replay-runtime' / 'embody_replay_runtime.json',
+      meson.project_build_root() / 'manifest', meson.current_source_dir() / 'data' / 'cmu_01_01_short.trace.json',
+      embody_client_exe, embody_summary_exe],
+    depends: [embody_layer, replay_runtime, embody_client_exe, embody_summary_exe],
+    env: {'LSAN_OPTIONS': 'suppressions=' + meson.current_source_dir() / 'layer' / 'lsan.supp'},
+    suite: 'demo', timeout: 120)
+endif
