@@ -132,7 +132,7 @@ static void test_switch_during_a_fade_is_continuous(void **unused)
 	const float dt = 1.0f / 90.0f;
 	eb_arm_params params = ik_params();
 	eb_arm_solver_state arm;
-	eb_arm_pose out, prev;
+	eb_arm_pose out, prev = {0};
 	const eb_arm_solver_kind order[] = {EB_ARM_SOLVER_CCD, EB_ARM_SOLVER_TWO_BONE,
 	                                    EB_ARM_SOLVER_FABRIK, EB_ARM_SOLVER_CCD};
 	float worst = 0.0f;

@@ -267,7 +267,7 @@ static bool read_joint_header(lexer *lx, joint_list *list, int parent, bool end_
 	if (!expect(lx, "OFFSET", "at the start of a joint"))
 		return false;
 	for (int a = 0; a < 3; a++) {
-		double v;
+		double v = 0.0;
 		if (!read_number(lx, "an OFFSET value", &v))
 			return false;
 		j->offset[a] = (float)v;
