@@ -69,11 +69,15 @@ static float wrist_error_mm(const summary *s, const cJSON *spaces, const ebt_vie
 	int shoulder = elbow < 0 ? -1 : ebt_view_frame_parent(frame, elbow);
 	*out_reachable = false;
 	if (shoulder >= 0) {
-		float reach = glm_vec3_distance((float *)frame->joints[shoulder].position,
-		                                (float *)frame->joints[elbow].position) +
-		              glm_vec3_distance((float *)frame->joints[elbow].position,
+		float upper = glm_vec3_distance((float *)frame->joints[shoulder].position,
+		                                (float *)frame->joints[elbow].position);
+		float lower = glm_vec3_distance((float *)frame->joints[elbow].position,
 		                                (float *)frame->joints[hand].position);
-		*out_reachable = glm_vec3_distance(wrist, (float *)frame->joints[shoulder].position) <= reach;
+		/* the elbow bends at most 150 degrees, so the wrist cannot come nearer */
+		float nearest = sqrtf(fmaxf(upper * upper + lower * lower -
+		                            2.0f * upper * lower * cosf(glm_rad(180.0f - 150.0f)), 0.0f));
+		float d = glm_vec3_distance(wrist, (float *)frame->joints[shoulder].position);
+		*out_reachable = d >= nearest && d <= upper + lower;
 	}
 	return 1000.0f * glm_vec3_distance(wrist, (float *)frame->joints[hand].position);
 }
@@ -180,7 +184,7 @@ int main(int argc, char **argv)
 		fprintf(stderr, "embody-summary: no avatar frames on stdin (is the layer enabled?)\n");
 		return 1;
 	}
-	printf("(* the controller was out of the arm's reach: the arm points at it)\n");
+	printf("(* the controller was out of the arm's reach, or nearer the shoulder than a 150-degree elbow allows)\n");
 	printf("%ld frames, %d calibration changes, ends %s; within reach the wrists were at most "
 	       "%.1f mm (L) / %.1f mm (R) from the controllers (%ld hand-frames out of reach); "
 	       "arm bones within %.3f mm of constant length\n",
