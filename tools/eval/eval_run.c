@@ -60,6 +60,33 @@ typedef struct run_state {
 	float upper_length, lower_length;
 } run_state;
 
+/* The goal for arm `s` as the avatar builds it, from the shoulder and chest
+ * in r->joints and the controller; the pole is the caller's. */
+static void arm_goal(const run_state *r, const eb_input *in, int s, eb_arm_goal *out_goal)
+{
+	const eb_config *config = &r->setup->config;
+	eb_pose wrist;
+	eb_pose_compose(&in->grip[s], &config->grip_to_wrist[s], &wrist);
+	out_goal->side = (eb_side)s;
+	glm_vec3_copy((float *)r->joints[arm_joints[s][0]].pose.position, out_goal->shoulder);
+	glm_quat_copy((float *)r->joints[EB_JOINT_CHEST].pose.orientation, out_goal->torso);
+	glm_vec3_copy(wrist.position, out_goal->wrist);
+	glm_quat_copy(wrist.orientation, out_goal->hand);
+	out_goal->upper_length = r->upper_length;
+	out_goal->lower_length = r->lower_length;
+}
+
+/* Arm `s` of r->joints becomes the solved arm. */
+static void take_arm(run_state *r, int s, const eb_arm_pose *arm)
+{
+	const eb_joint *jt = arm_joints[s];
+	glm_quat_copy((float *)arm->upper, r->joints[jt[0]].pose.orientation);
+	glm_quat_copy((float *)arm->lower, r->joints[jt[1]].pose.orientation);
+	glm_quat_copy((float *)arm->hand, r->joints[jt[2]].pose.orientation);
+	glm_vec3_copy((float *)arm->elbow, r->joints[jt[1]].pose.position);
+	glm_vec3_copy((float *)arm->wrist, r->joints[jt[2]].pose.position);
+}
+
 /* The baselines replace the avatar's arms; torso, shoulders and goals stay. */
 static void baseline_arms(run_state *r, const eb_input *in, float dt)
 {
@@ -73,28 +100,15 @@ static void baseline_arms(run_state *r, const eb_input *in, float dt)
 		.ccd_damping_seconds = config->ccd_damping_seconds,
 	};
 	for (int s = 0; s < EB_SIDE_COUNT; s++) {
-		const eb_joint *jt = arm_joints[s];
-		eb_pose wrist;
-		eb_pose_compose(&in->grip[s], &config->grip_to_wrist[s], &wrist);
 		eb_arm_goal g;
-		g.side = (eb_side)s;
-		glm_vec3_copy(r->joints[jt[0]].pose.position, g.shoulder);
-		glm_quat_copy((float *)chest->pose.orientation, g.torso);
-		glm_vec3_copy(wrist.position, g.wrist);
-		glm_quat_copy(wrist.orientation, g.hand);
-		g.upper_length = r->upper_length;
-		g.lower_length = r->lower_length;
+		arm_goal(r, in, s, &g);
 		ebt_baseline_fixed_pole(chest->pose.position, body, g.upper_length + g.lower_length, g.pole);
 		eb_arm_pose arm;
 		if (r->setup->arms == EBT_EVAL_ARMS_BASELINE_TWO_BONE)
 			ebt_baseline_two_bone(&g, &arm);
 		else
 			ebt_baseline_ccd_step(&r->ccd[s], &g, &params, dt, &arm);
-		glm_quat_copy(arm.upper, r->joints[jt[0]].pose.orientation);
-		glm_quat_copy(arm.lower, r->joints[jt[1]].pose.orientation);
-		glm_quat_copy(arm.hand, r->joints[jt[2]].pose.orientation);
-		glm_vec3_copy(arm.elbow, r->joints[jt[1]].pose.position);
-		glm_vec3_copy(arm.wrist, r->joints[jt[2]].pose.position);
+		take_arm(r, s, &arm);
 	}
 }
 
@@ -132,27 +146,14 @@ static void solver_arms(run_state *r, const eb_input *in, float dt)
 		.blend_seconds = config->solver_blend_seconds,
 	};
 	for (int s = 0; s < EB_SIDE_COUNT; s++) {
-		const eb_joint *jt = arm_joints[s];
-		eb_pose wrist;
-		eb_pose_compose(&in->grip[s], &config->grip_to_wrist[s], &wrist);
 		eb_arm_goal g;
-		g.side = (eb_side)s;
-		glm_vec3_copy(r->joints[jt[0]].pose.position, g.shoulder);
-		glm_quat_copy((float *)chest->pose.orientation, g.torso);
-		glm_vec3_copy(wrist.position, g.wrist);
-		glm_quat_copy(wrist.orientation, g.hand);
-		g.upper_length = r->upper_length;
-		g.lower_length = r->lower_length;
+		arm_goal(r, in, s, &g);
 		glm_vec3_copy(g.shoulder, frame.shoulder);
 		eb_pole_target((eb_side)s, &frame, g.wrist, g.pole, NULL);
 		eb_swivel_pole(&g, g.pole);
 		eb_arm_pose arm;
 		eb_arm_solver_step(&r->arm[s], config->arm_solver, &g, &params, dt, &arm);
-		glm_quat_copy(arm.upper, r->joints[jt[0]].pose.orientation);
-		glm_quat_copy(arm.lower, r->joints[jt[1]].pose.orientation);
-		glm_quat_copy(arm.hand, r->joints[jt[2]].pose.orientation);
-		glm_vec3_copy(arm.elbow, r->joints[jt[1]].pose.position);
-		glm_vec3_copy(arm.wrist, r->joints[jt[2]].pose.position);
+		take_arm(r, s, &arm);
 	}
 }
 
